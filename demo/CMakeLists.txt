@@ -1,0 +1,1 @@
+# The docking demo (avalon-demo) and the headless scenario runner (avalon-sim).

@@ -1,0 +1,51 @@
+# avalon::avalon — the hydrodynamics library. Each subsystem folder under src/ adds its own sources
+# with target_sources(), so the folder layout is the library's architecture.
+add_library(avalon)
+add_library(avalon::avalon ALIAS avalon)
+avalon_set_warnings(avalon)
+target_compile_features(avalon PUBLIC cxx_std_17)
+target_include_directories(avalon PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(avalon PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(avalon
+  PUBLIC avalon::bullet Eigen3::Eigen
+  PRIVATE tomlplusplus::tomlplusplus assimp::assimp)
+set_target_properties(avalon PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Core: water, vehicle model, hydrodynamics action, vehicle files.
+target_sources(avalon PRIVATE
+  src/added_mass.cc
+  src/coefficients.cc
+  src/effector.cc
+  src/frames.cc
+  src/hull.cc
+  src/hydrodynamics_action.cc
+  src/vehicle_file.cc
+  src/vehicle_model.cc
+  src/water.cc
+  src/internal/config_reader.cc)
+
+# Subsystems.
+add_subdirectory(src/geometry)
+add_subdirectory(src/actuators)
+add_subdirectory(src/docking)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS avalon EXPORT avalonTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/avalon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT avalonTargets NAMESPACE avalon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/avalon)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/avalonConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/avalonConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/avalon)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/avalonConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/avalonConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/avalonConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/AvalonBullet.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/avalon)

@@ -1,0 +1,1 @@
+# Sources of the actuators subsystem (target_sources into avalon).

@@ -1,0 +1,1 @@
+# Sources of the docking subsystem (target_sources into avalon).

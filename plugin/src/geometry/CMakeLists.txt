@@ -1,0 +1,1 @@
+# Sources of the geometry subsystem (target_sources into avalon).

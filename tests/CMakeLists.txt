@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Fixtures and scenes shared by the tests (and, where it helps, the benchmarks).
+add_library(avalon_test_support STATIC
+  support/test_world.cc)
+target_include_directories(avalon_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(avalon_test_support PUBLIC avalon::avalon GTest::gtest)
+target_compile_definitions(avalon_test_support PUBLIC
+  AVALON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+avalon_set_warnings(avalon_test_support)
+
+# avalon_add_test(<name> SOURCES <files...> [LIBS <targets...>])
+# One GoogleTest executable; each TEST becomes its own ctest entry.
+function(avalon_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE avalon_test_support GTest::gtest_main ${ARG_LIBS})
+  avalon_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+if(AVALON_BUILD_TESTS)
+  avalon_add_test(avalon_core_tests SOURCES
+    added_mass_test.cc
+    coefficients_test.cc
+    frames_test.cc
+    hydrodynamics_action_test.cc
+    physics_validation_test.cc
+    readme_example_test.cc
+    vehicle_file_test.cc
+    water_test.cc)
+  add_subdirectory(geometry)
+  add_subdirectory(actuators)
+  add_subdirectory(docking)
+  if(TARGET avalon_dis)
+    add_subdirectory(dis)
+  endif()
+endif()
+
+if(AVALON_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,1 @@
+# Tests of the actuators subsystem (avalon_add_test(...)).

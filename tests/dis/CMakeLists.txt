@@ -1,0 +1,1 @@
+# Tests of the dis subsystem (avalon_add_test(...)).

@@ -1,0 +1,1 @@
+# Tests of the docking subsystem (avalon_add_test(...)).

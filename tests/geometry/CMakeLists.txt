@@ -1,0 +1,1 @@
+# Tests of the geometry subsystem (avalon_add_test(...)).
