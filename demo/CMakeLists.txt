@@ -1,1 +1,4 @@
-# The docking demo (avalon-demo) and the headless scenario runner (avalon-sim).
+# The renderer (avalon_render), the headless scenario runner (avalon-sim) and the docking demo
+# (avalon-demo). The demo depends on the library, never the other way round.
+add_subdirectory(render)
+add_subdirectory(sim)

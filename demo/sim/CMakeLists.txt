@@ -1,0 +1,1 @@
+# avalon-sim: runs a scenario file headless.

@@ -1,0 +1,148 @@
+// HydrodynamicsAction: makes a Bullet rigid body a submerged vehicle.
+//
+//   avalon::Water water({}, avalon::ToEigen(world->getGravity()));
+//   avalon::VehicleModel model = avalon::LoadVehicleModel("assets/vehicles/remus100.toml");
+//   avalon::HydrodynamicsAction action(body, model, water);
+//   world->addAction(&water);    // only needed for a time-varying current
+//   world->addAction(&action);
+//
+// Once per Bullet substep the action reads the body's pose and velocity, and integrates the
+// vehicle's equations of motion in the SNAME frame about its reference point O (Fossen 2011
+// eq. 8.3, relative velocity form):
+//     (M_RB + M_A) ν̇_r + C_RB(ν_r) ν_r + C_A(ν_r) ν_r + D(ν_r) ν_r + g(η) = τ
+// over the substep with a linearly implicit step that cannot reverse a velocity through quadratic
+// drag and never adds kinetic energy through the Coriolis terms (docs/integration.md). It applies
+// the resulting velocity change to the body as impulses, so nothing accumulates across substeps
+// and results do not depend on how stepSimulation is chunked. Contacts are solved by Bullet
+// between substeps, with Bullet's mass (dry mass plus the absorbed part of the added mass).
+//
+// On construction the action takes over the body's dynamics: it sets the body's mass and inertia,
+// turns off Bullet's gravity for it (weight is applied here with the dry mass), Bullet's damping
+// (hydrodynamic damping replaces it), Bullet's gyroscopic term (C_RB replaces it) and deactivation
+// (a sleeping body would ignore the current). The destructor gives gravity back.
+#pragma once
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include <BulletDynamics/Dynamics/btActionInterface.h>
+
+#include "avalon/effector.h"
+#include "avalon/hull.h"
+#include "avalon/types.h"
+#include "avalon/vehicle_model.h"
+#include "avalon/vehicle_state.h"
+
+class btRigidBody;
+
+namespace avalon {
+
+class Water;
+
+struct HydrodynamicsSettings {
+  /// Scale damping and cross-flow drag by the wetted fraction when the hull breaks the surface.
+  bool scale_damping_with_wetted_fraction = true;
+  /// Length of debug-draw force arrows per newton [m/N].
+  double debug_force_scale = 1e-3;
+};
+
+/// The generalised forces of the last substep, each about O in S [N, N·m]: the diagnostics.
+struct WrenchBreakdown {
+  Wrench weight;               ///< dry weight and payloads, at the CG
+  Wrench buoyancy;             ///< at the CB of the submerged volume
+  Wrench damping;              ///< coefficient terms and cross-flow drag
+  Wrench added_mass_coriolis;  ///< −C_A(ν_r)ν_r (includes the Munk moment)
+  Wrench rigid_body_coriolis;  ///< −C_RB(ν)ν
+  Wrench added_mass_inertia;   ///< −M_A ν̇_r, the fluid's reaction to acceleration
+  Wrench effectors;            ///< sum of the effectors' wrenches (actuators, control forces)
+  Wrench contact;              ///< effectors' contact wrenches
+};
+
+class HydrodynamicsAction : public btActionInterface {
+ public:
+  /// @param body a dynamic body whose origin is the vehicle's nominal CG (frames.h); not owned.
+  /// @param water must outlive the action.
+  /// Throws std::invalid_argument if the body is null or static, or the model is invalid.
+  HydrodynamicsAction(btRigidBody* body, const VehicleModel& model, const Water& water,
+                      const HydrodynamicsSettings& settings = {});
+  ~HydrodynamicsAction() override;
+  HydrodynamicsAction(const HydrodynamicsAction&) = delete;
+  HydrodynamicsAction& operator=(const HydrodynamicsAction&) = delete;
+
+  /// Replaces the hull that gives buoyancy (default: always submerged, the model's ∇ and CB).
+  void SetHull(std::unique_ptr<Hull> hull);
+  const Hull& hull() const { return *hull_; }
+
+  /// Adds an effector, stepped in the order added; returns it for commands.
+  template <class T>
+  T* AddEffector(std::unique_ptr<T> effector) {
+    T* raw = effector.get();
+    AddEffectorImpl(std::move(effector));
+    return raw;
+  }
+  /// The effector with this name, or nullptr.
+  Effector* FindEffector(std::string_view name) const;
+  int effector_count() const { return int(effectors_.size()); }
+  Effector& effector(int i) const { return *effectors_[i]; }
+  /// Wrench of effector i in the last substep, about O in S.
+  const Wrench& effector_wrench(int i) const { return effector_wrenches_[i]; }
+
+  /// Sets a control input used by the model's coefficient terms (δr, δs, δb) [rad].
+  /// Throws std::invalid_argument for a non-finite value.
+  void SetControl(ControlSlot slot, double value);
+  double control(ControlSlot slot) const { return controls_[slot]; }
+
+  btRigidBody* body() const { return body_; }
+  const VehicleModel& model() const { return model_; }
+  const Water& water() const { return water_; }
+  const HydrodynamicsSettings& settings() const { return settings_; }
+
+  /// State after the last substep (pose at the end of the substep, velocity after this action's
+  /// update); before the first substep, the body as it was given.
+  const VehicleState& state() const { return state_; }
+  const WrenchBreakdown& wrenches() const { return wrenches_; }
+  /// Mass matrix M_RB + M_A about O in S, with the payloads of the last substep.
+  const Matrix6& mass_matrix() const { return mass_matrix_; }
+  /// Kinetic energy of body and entrained water: ½ νᵀ M_RB ν + ½ ν_rᵀ M_A ν_r [J].
+  double KineticEnergy() const;
+  /// Re-reads the body's pose and velocity into state() (after moving the body by hand).
+  void RefreshState();
+
+  // btActionInterface
+  void updateAction(btCollisionWorld* world, btScalar dt) override;
+  void debugDraw(btIDebugDraw* drawer) override;
+
+ private:
+  struct Scratch;
+  void AddEffectorImpl(std::unique_ptr<Effector> effector);
+  void ReadState(VehicleState* state) const;
+  void UpdateMassProperties(const std::vector<PointMass>& payloads);
+
+  btRigidBody* body_;
+  VehicleModel model_;
+  const Water& water_;
+  HydrodynamicsSettings settings_;
+  std::unique_ptr<Hull> hull_;
+  std::vector<std::unique_ptr<Effector>> effectors_;
+  std::vector<Wrench> effector_wrenches_;
+  EffectorOutput effector_output_;
+  double controls_[kControlSlots] = {};
+
+  // Constant after construction.
+  Matrix6 added_mass_O_;        ///< M_A about O
+  Vector3 p_BoO_B_;             ///< O in the body frame
+  double bullet_mass_;          ///< what Bullet holds
+  Vector3 bullet_inertia_B_;    ///< diagonal inertia Bullet holds, about its origin
+  std::vector<double> station_weights_;  ///< trapezoid weights of the cross-flow stations
+  std::vector<int> implicit_factor_;     ///< per term: factor kept implicit, or -1
+
+  // Updated each substep.
+  VehicleState state_;
+  WrenchBreakdown wrenches_;
+  Matrix6 mass_matrix_;
+  Matrix3 inertia_O_;           ///< rigid-body inertia about O with payloads, S
+  int saved_flags_ = 0;
+};
+
+}  // namespace avalon

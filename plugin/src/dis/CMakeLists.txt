@@ -1,0 +1,1 @@
+# avalon_dis: DIS 7 networking (Entity State PDUs, dead reckoning, UDP).

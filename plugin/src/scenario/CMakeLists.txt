@@ -1,0 +1,1 @@
+# Sources of the scenario subsystem (target_sources into avalon).

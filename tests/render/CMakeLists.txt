@@ -1,0 +1,1 @@
+# Golden-image and window tests of the renderer.

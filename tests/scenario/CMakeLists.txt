@@ -1,0 +1,1 @@
+# Tests of the scenario runner (avalon_add_test(...)).
