@@ -30,6 +30,10 @@ target_sources(avalon PRIVATE
 add_subdirectory(src/geometry)
 add_subdirectory(src/actuators)
 add_subdirectory(src/docking)
+add_subdirectory(src/scenario)
+
+# DIS networking is its own library (it brings GeographicLib): avalon::dis.
+add_subdirectory(src/dis)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
