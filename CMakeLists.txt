@@ -23,6 +23,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(assimp REQUIRED)
 
+if(AVALON_BUILD_TESTS OR AVALON_BUILD_BENCHMARKS)
+  enable_testing()
+endif()
+
 add_subdirectory(plugin)
 
 if(AVALON_BUILD_TOOLS)
@@ -32,6 +36,5 @@ if(AVALON_BUILD_DEMO)
   add_subdirectory(demo)
 endif()
 if(AVALON_BUILD_TESTS OR AVALON_BUILD_BENCHMARKS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
