@@ -2,3 +2,4 @@
 # (avalon-demo). The demo depends on the library, never the other way round.
 add_subdirectory(render)
 add_subdirectory(sim)
+add_subdirectory(manoeuvre)

@@ -1,0 +1,1 @@
+# avalon-manoeuvre: standard manoeuvres (turning circle, zig-zag, straight-line speed) for a vehicle file.
