@@ -16,6 +16,7 @@ set_target_properties(avalon PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Core: water, vehicle model, hydrodynamics action, vehicle files.
 target_sources(avalon PRIVATE
   src/added_mass.cc
+  src/error.cc
   src/coefficients.cc
   src/effector.cc
   src/frames.cc

@@ -19,6 +19,8 @@ class Hull {
   virtual ~Hull() = default;
   /// Volume when fully submerged [m^3].
   virtual double volume() const = 0;
+  /// Centroid of the volume when fully submerged [m], B.
+  virtual Vector3 centroid_B() const = 0;
   /// The part below the free surface for a body pose R_WB, p_WoBo_W. Called once per substep;
   /// must not throw or allocate.
   virtual SubmergedVolume Submerged(const Matrix3& R_WB, const Vector3& p_WoBo_W,
@@ -30,6 +32,7 @@ class SubmergedHull final : public Hull {
  public:
   SubmergedHull(double volume, const Vector3& centroid_B) : full_{volume, centroid_B} {}
   double volume() const override { return full_.volume; }
+  Vector3 centroid_B() const override { return full_.centroid_B; }
   SubmergedVolume Submerged(const Matrix3&, const Vector3&, const Water&) const override {
     return full_;
   }
@@ -44,6 +47,7 @@ class SphereHull final : public Hull {
  public:
   SphereHull(double radius, const Vector3& center_B);
   double volume() const override;
+  Vector3 centroid_B() const override { return center_B_; }
   SubmergedVolume Submerged(const Matrix3& R_WB, const Vector3& p_WoBo_W,
                             const Water& water) const override;
 

@@ -114,7 +114,6 @@ class HydrodynamicsAction : public btActionInterface {
   void debugDraw(btIDebugDraw* drawer) override;
 
  private:
-  struct Scratch;
   void AddEffectorImpl(std::unique_ptr<Effector> effector);
   void ReadState(VehicleState* state) const;
   void UpdateMassProperties(const std::vector<PointMass>& payloads);

@@ -52,6 +52,8 @@ class ConfigTable {
   std::string GetString(std::string_view key) const;
   Vector3 GetVector3(std::string_view key) const;
   std::vector<double> GetDoubleArray(std::string_view key) const;
+  /// Number of elements of an array field (0 if missing or not an array).
+  int CountRows(std::string_view key) const;
   /// A matrix as an array of `rows` arrays of `cols` numbers.
   Eigen::MatrixXd GetMatrix(std::string_view key, int rows, int cols) const;
   ConfigTable GetTable(std::string_view key) const;

@@ -1,0 +1,25 @@
+#include "avalon/error.h"
+
+#include <utility>
+
+namespace avalon {
+namespace {
+
+std::string FormatConfigError(const std::string& file, int line, const std::string& field,
+                              const std::string& message) {
+  std::string text = file;
+  if (line > 0) text += ":" + std::to_string(line);
+  text += ": ";
+  if (!field.empty()) text += field + ": ";
+  return text + message;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string file, int line, std::string field, const std::string& message)
+    : std::runtime_error(FormatConfigError(file, line, field, message)),
+      file_(std::move(file)),
+      line_(line),
+      field_(std::move(field)) {}
+
+}  // namespace avalon

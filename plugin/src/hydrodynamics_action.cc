@@ -1,0 +1,413 @@
+#include "avalon/hydrodynamics_action.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <Eigen/LU>
+#include <LinearMath/btIDebugDraw.h>
+
+#include "avalon/added_mass.h"
+#include "avalon/frames.h"
+#include "avalon/water.h"
+
+namespace avalon {
+namespace {
+
+constexpr int kPayloadCapacity = 32;
+
+// Picks which factor of a term is taken at the end of the substep (implicit) when the term is
+// written as a matrix times ν_r: the velocity of the term's own degree of freedom if it has one
+// (so Xu|u| becomes damping on u), else a velocity that also appears as |·|, else the last plain
+// velocity. -1 for terms with no plain velocity factor (pure control terms): those are explicit.
+int ChooseImplicitFactor(const HydroTerm& term) {
+  int last_plain = -1;
+  for (int i = 0; i < term.factor_count; ++i) {
+    const TermFactor& f = term.factors[i];
+    if (f.kind != TermFactor::Kind::kVelocity) continue;
+    if (f.index == term.output) return i;
+    last_plain = i;
+  }
+  for (int i = 0; i < term.factor_count; ++i) {
+    const TermFactor& f = term.factors[i];
+    if (f.kind != TermFactor::Kind::kVelocity) continue;
+    for (int j = 0; j < term.factor_count; ++j) {
+      if (term.factors[j].kind == TermFactor::Kind::kAbsVelocity && term.factors[j].index == f.index) {
+        return i;
+      }
+    }
+  }
+  return last_plain;
+}
+
+double AbsorbedTranslationalAddedMass(const Matrix6& M_A, AddedMassAbsorption absorption) {
+  const Vector3 d = M_A.diagonal().head<3>();
+  switch (absorption) {
+    case AddedMassAbsorption::kNone: return 0.0;
+    case AddedMassAbsorption::kMinimum: return d.minCoeff();
+    case AddedMassAbsorption::kMean: return d.mean();
+    case AddedMassAbsorption::kMaximum: return d.maxCoeff();
+    case AddedMassAbsorption::kSurge: return d[0];
+    case AddedMassAbsorption::kSway: return d[1];
+    case AddedMassAbsorption::kHeave: return d[2];
+  }
+  return 0.0;
+}
+
+// Rigid-body Coriolis-centripetal matrix about O, independent of the linear velocity
+// (Fossen 2011 eq. 3.57): skew-symmetric, so νᵀ C_RB ν = 0.
+Matrix6 RigidBodyCoriolis(double m, const Vector3& r_g, const Matrix3& I_o, const Vector3& w) {
+  Matrix6 C;
+  const Matrix3 Sw = Skew(w);
+  const Matrix3 Sr = Skew(r_g);
+  C.block<3, 3>(0, 0) = m * Sw;
+  C.block<3, 3>(0, 3) = -m * Sw * Sr;
+  C.block<3, 3>(3, 0) = m * Sr * Sw;
+  C.block<3, 3>(3, 3) = -Skew(I_o * w);
+  return C;
+}
+
+// Added-mass Coriolis-centripetal matrix (Fossen 2011 eq. 6.43): with a1, a2 the linear and
+// angular parts of M_A ν_r, C_A = [0 −S(a1); −S(a1) −S(a2)]. Skew-symmetric; its −S(a1) ν1 block
+// is the Munk moment.
+Matrix6 AddedMassCoriolis(const Matrix6& M_A, const Vector6& nu_r) {
+  const Vector6 a = M_A * nu_r;
+  const Matrix3 S1 = Skew(a.head<3>());
+  Matrix6 C;
+  C.block<3, 3>(0, 0).setZero();
+  C.block<3, 3>(0, 3) = -S1;
+  C.block<3, 3>(3, 0) = -S1;
+  C.block<3, 3>(3, 3) = -Skew(a.tail<3>());
+  return C;
+}
+
+Matrix3 RotationFromAngularVelocity(const Vector3& w, double dt) {
+  const double angle = w.norm() * dt;
+  if (!(angle > 0)) return Matrix3::Identity();
+  return Eigen::AngleAxisd(angle, w.normalized()).toRotationMatrix();
+}
+
+}  // namespace
+
+HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& model,
+                                         const Water& water, const HydrodynamicsSettings& settings)
+    : body_(body), model_(model), water_(water), settings_(settings) {
+  if (body_ == nullptr) throw std::invalid_argument("HydrodynamicsAction: body is null");
+  if (body_->isStaticOrKinematicObject() || body_->getInvMass() == 0) {
+    throw std::invalid_argument("HydrodynamicsAction: the body must be dynamic (mass > 0)");
+  }
+  ValidateVehicleModel(model_);
+
+  added_mass_O_ = model_.AddedMassAtOrigin();
+  p_BoO_B_ = model_.p_BoO_B();
+
+  // What Bullet holds, about its origin (the nominal CG): the dry mass plus the absorbed part of
+  // the translational added mass, and the diagonal of the rigid-body plus added inertia in B's axes.
+  // Only contacts see these; free motion is integrated here with the full matrix.
+  const Vector3& r_g = model_.mass.center_of_gravity;
+  const Matrix6 added_mass_G = TransportAddedMass(added_mass_O_, -r_g);
+  bullet_mass_ =
+      model_.mass.mass + AbsorbedTranslationalAddedMass(added_mass_G, model_.added_mass.absorption);
+  const Matrix3 I_G_B =
+      model_.R_BS * (model_.mass.inertia + added_mass_G.block<3, 3>(3, 3)) * model_.R_BS.transpose();
+  bullet_inertia_B_ = I_G_B.diagonal();
+  body_->setMassProps(btScalar(bullet_mass_), ToBullet(bullet_inertia_B_));
+  body_->updateInertiaTensor();
+
+  // Take over gravity (applied here with the dry mass), damping, the gyroscopic term and sleeping.
+  saved_flags_ = body_->getFlags();
+  body_->setFlags((saved_flags_ | BT_DISABLE_WORLD_GRAVITY) &
+                  ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                    BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));
+  body_->setGravity(btVector3(0, 0, 0));
+  body_->setDamping(0, 0);
+  body_->setActivationState(DISABLE_DEACTIVATION);
+
+  hull_ = std::make_unique<SubmergedHull>(
+      model_.hydrostatics.displaced_volume,
+      model_.R_BS * (model_.hydrostatics.center_of_buoyancy - r_g));
+
+  implicit_factor_.reserve(model_.terms.size());
+  for (const HydroTerm& term : model_.terms) implicit_factor_.push_back(ChooseImplicitFactor(term));
+
+  // Trapezoid-rule weights of the cross-flow stations.
+  const auto& st = model_.cross_flow.stations;
+  station_weights_.assign(st.size(), 0.0);
+  for (size_t i = 0; i + 1 < st.size(); ++i) {
+    const double half = 0.5 * (st[i + 1].x - st[i].x);
+    station_weights_[i] += half;
+    station_weights_[i + 1] += half;
+  }
+
+  effector_output_.point_masses.reserve(kPayloadCapacity);
+  UpdateMassProperties(effector_output_.point_masses);
+  RefreshState();
+}
+
+HydrodynamicsAction::~HydrodynamicsAction() {
+  body_->setFlags(saved_flags_);
+  if (!(saved_flags_ & BT_DISABLE_WORLD_GRAVITY)) body_->setGravity(ToBullet(water_.gravity_W()));
+}
+
+void HydrodynamicsAction::SetHull(std::unique_ptr<Hull> hull) {
+  if (!hull) throw std::invalid_argument("HydrodynamicsAction::SetHull: hull is null");
+  if (!(hull->volume() > 0)) throw std::invalid_argument("HydrodynamicsAction::SetHull: hull volume must be positive");
+  hull_ = std::move(hull);
+  RefreshState();
+}
+
+void HydrodynamicsAction::AddEffectorImpl(std::unique_ptr<Effector> effector) {
+  if (!effector) throw std::invalid_argument("HydrodynamicsAction::AddEffector: effector is null");
+  effectors_.push_back(std::move(effector));
+  effector_wrenches_.emplace_back();
+}
+
+Effector* HydrodynamicsAction::FindEffector(std::string_view name) const {
+  for (const auto& e : effectors_) {
+    if (e->name() == name) return e.get();
+  }
+  return nullptr;
+}
+
+void HydrodynamicsAction::SetControl(ControlSlot slot, double value) {
+  if (slot >= kControlSlots) throw std::invalid_argument("SetControl: no such control slot");
+  if (!std::isfinite(value)) throw std::invalid_argument("SetControl: value must be finite");
+  controls_[slot] = value;
+}
+
+double HydrodynamicsAction::KineticEnergy() const {
+  const Matrix6 M_RB = mass_matrix_ - added_mass_O_;
+  return 0.5 * state_.nu.dot(M_RB * state_.nu) + 0.5 * state_.nu_r.dot(added_mass_O_ * state_.nu_r);
+}
+
+void HydrodynamicsAction::ReadState(VehicleState* s) const {
+  const btTransform& X_WB = body_->getWorldTransform();
+  const Matrix3 R_WB = ToEigen(X_WB.getBasis());
+  const Vector3 p_WB = ToEigen(X_WB.getOrigin());
+  s->time = water_.time();
+  s->R_WS = R_WB * model_.R_BS;
+  const Vector3 p_BoO_W = R_WB * p_BoO_B_;
+  s->p_WoO_W = p_WB + p_BoO_W;
+  const Vector3 w_W = ToEigen(body_->getAngularVelocity());
+  const Vector3 v_O_W = ToEigen(body_->getLinearVelocity()) + w_W.cross(p_BoO_W);
+  s->nu.head<3>() = s->R_WS.transpose() * v_O_W;
+  s->nu.tail<3>() = s->R_WS.transpose() * w_W;
+  s->current_S = s->R_WS.transpose() * water_.Current_W(s->p_WoO_W);
+  s->nu_r = s->nu;
+  s->nu_r.head<3>() -= s->current_S;
+  const NedFrame& ned = water_.ned();
+  s->R_NS = ned.R_WN().transpose() * s->R_WS;
+  s->position_ned = ned.PositionNed(s->p_WoO_W);
+  s->attitude = EulerFromRotation(s->R_NS);
+  s->depth = s->position_ned.z();
+}
+
+void HydrodynamicsAction::RefreshState() {
+  ReadState(&state_);  // mass and CG stay as the last substep (or the constructor) left them
+  const btTransform& X_WB = body_->getWorldTransform();
+  const SubmergedVolume sub =
+      hull_->Submerged(ToEigen(X_WB.getBasis()), ToEigen(X_WB.getOrigin()), water_);
+  state_.wetted_fraction = std::clamp(sub.volume / hull_->volume(), 0.0, 1.0);
+  state_.submerged_volume = model_.hydrostatics.displaced_volume * state_.wetted_fraction;
+  state_.center_of_buoyancy = model_.hydrostatics.center_of_buoyancy +
+                              model_.R_BS.transpose() * (sub.centroid_B - hull_->centroid_B());
+}
+
+void HydrodynamicsAction::UpdateMassProperties(const std::vector<PointMass>& payloads) {
+  // Dry mass plus point payloads about O: M_RB (Fossen 2011 eq. 3.44) with the combined CG and
+  // inertia (parallel-axis theorem for each point mass).
+  const MassProperties& dry = model_.mass;
+  double m = dry.mass;
+  Vector3 first_moment = dry.mass * dry.center_of_gravity;
+  Matrix3 I_o = dry.inertia - dry.mass * Skew(dry.center_of_gravity) * Skew(dry.center_of_gravity);
+  for (const PointMass& p : payloads) {
+    m += p.mass;
+    first_moment += p.mass * p.position;
+    I_o -= p.mass * Skew(p.position) * Skew(p.position);
+  }
+  const Vector3 r_g = first_moment / m;
+  inertia_O_ = I_o;
+  mass_matrix_.block<3, 3>(0, 0) = m * Matrix3::Identity();
+  mass_matrix_.block<3, 3>(0, 3) = -m * Skew(r_g);
+  mass_matrix_.block<3, 3>(3, 0) = m * Skew(r_g);
+  mass_matrix_.block<3, 3>(3, 3) = I_o;
+  mass_matrix_ += added_mass_O_;
+  state_.mass = m;
+  state_.center_of_gravity = r_g;
+}
+
+void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
+  const double dt = double(bullet_dt);
+  if (!(dt > 0)) return;
+
+  VehicleState& s = state_;
+  ReadState(&s);
+  const btTransform& X_WB = body_->getWorldTransform();
+  const Matrix3 R_WB = ToEigen(X_WB.getBasis());
+  const Vector3 p_WB = ToEigen(X_WB.getOrigin());
+  const Vector3 v_read_W = ToEigen(body_->getLinearVelocity());
+  const Vector3 w_read_W = ToEigen(body_->getAngularVelocity());
+
+  // Effectors: actuators, ballast, payloads, the skirt.
+  EffectorOutput& out = effector_output_;
+  out.wrench = Wrench{};
+  out.contact_wrench = Wrench{};
+  out.point_masses.clear();
+  const EffectorContext ctx{dt, s, water_};
+  for (size_t i = 0; i < effectors_.size(); ++i) {
+    const Wrench before = out.wrench + out.contact_wrench;
+    effectors_[i]->Step(ctx, &out);
+    const Wrench after = out.wrench + out.contact_wrench;
+    effector_wrenches_[i] = {after.force - before.force, after.moment - before.moment};
+  }
+  UpdateMassProperties(out.point_masses);
+  const double m = s.mass;
+  const Vector3& r_g = s.center_of_gravity;
+
+  // Hydrostatics (Zehner 1993 Eq 10-11): weight at the CG, buoyancy at the centre of the submerged
+  // volume; the hull's shift of the centroid is added to the model's stated CB.
+  const SubmergedVolume sub = hull_->Submerged(R_WB, p_WB, water_);
+  s.wetted_fraction = std::clamp(sub.volume / hull_->volume(), 0.0, 1.0);
+  s.submerged_volume = model_.hydrostatics.displaced_volume * s.wetted_fraction;
+  s.center_of_buoyancy = model_.hydrostatics.center_of_buoyancy +
+                         model_.R_BS.transpose() * (sub.centroid_B - hull_->centroid_B());
+  const Vector3 g_S = s.R_WS.transpose() * water_.gravity_W();
+  wrenches_.weight = Wrench{};
+  wrenches_.weight.AddForceAt(m * g_S, r_g);
+  wrenches_.buoyancy = Wrench{};
+  wrenches_.buoyancy.AddForceAt(-water_.density() * s.submerged_volume * g_S, s.center_of_buoyancy);
+
+  Vector6 tau = wrenches_.weight.ToVector() + wrenches_.buoyancy.ToVector() + out.wrench.ToVector();
+
+  // Hydrodynamic coefficient terms, written as H(ν_r) ν_r with one factor of each term kept for
+  // the end of the substep (ChooseImplicitFactor); terms without a velocity factor are explicit.
+  const Vector6& nu_r = s.nu_r;
+  Matrix6 H = Matrix6::Zero();
+  Vector6 tau_terms = Vector6::Zero();
+  for (size_t t = 0; t < model_.terms.size(); ++t) {
+    const HydroTerm& term = model_.terms[t];
+    const int implicit = implicit_factor_[t];
+    double product = term.coefficient;
+    for (int i = 0; i < term.factor_count; ++i) {
+      if (i == implicit) continue;
+      const TermFactor& f = term.factors[i];
+      switch (f.kind) {
+        case TermFactor::Kind::kVelocity: product *= nu_r[f.index]; break;
+        case TermFactor::Kind::kAbsVelocity: product *= std::abs(nu_r[f.index]); break;
+        case TermFactor::Kind::kControl: product *= controls_[f.index]; break;
+      }
+    }
+    if (implicit >= 0) {
+      H(term.output, term.factors[implicit].index) += product;
+    } else {
+      tau_terms[term.output] += product;
+    }
+  }
+
+  // Zehner's cross-flow drag (Appendix C, cf_sway/cf_heave/cf_pitch/cf_yaw): at station x the
+  // flow (v + x r, w − x q) meets drag ½ρ(C_dy h (v+xr)² + C_dz b (w−xq)²) per metre along the
+  // local flow direction; trapezoid rule along the hull. Each station adds −k [1 x]ᵀ[1 x] to the
+  // sway-yaw block and −k [1 −x]ᵀ[1 −x] to the heave-pitch block: dissipative by construction.
+  const auto& stations = model_.cross_flow.stations;
+  const double half_rho = 0.5 * water_.density();
+  for (size_t i = 0; i < stations.size(); ++i) {
+    const CrossFlowStation& st = stations[i];
+    const double v_l = nu_r[kSway] + st.x * nu_r[kYaw];
+    const double w_l = nu_r[kHeave] - st.x * nu_r[kPitch];
+    const double speed = std::sqrt(v_l * v_l + w_l * w_l);
+    if (!(speed > 1e-12)) continue;
+    const double k = half_rho * station_weights_[i] *
+                     (model_.cross_flow.drag_coefficient_y * st.height * v_l * v_l +
+                      model_.cross_flow.drag_coefficient_z * st.breadth * w_l * w_l) /
+                     speed;
+    const double x = st.x;
+    H(kSway, kSway) -= k;
+    H(kSway, kYaw) -= k * x;
+    H(kYaw, kSway) -= k * x;
+    H(kYaw, kYaw) -= k * x * x;
+    H(kHeave, kHeave) -= k;
+    H(kHeave, kPitch) += k * x;
+    H(kPitch, kHeave) += k * x;
+    H(kPitch, kPitch) -= k * x * x;
+  }
+  if (settings_.scale_damping_with_wetted_fraction) {
+    H *= s.wetted_fraction;
+    tau_terms *= s.wetted_fraction;
+  }
+  tau += tau_terms;
+
+  // Coriolis-centripetal terms in the relative-velocity form (valid for an irrotational current,
+  // Fossen 2011 §10.3; C_RB independent of the linear velocity).
+  const Matrix6 C_RB = RigidBodyCoriolis(m, r_g, inertia_O_, nu_r.tail<3>());
+  Matrix6 C = C_RB;
+  Matrix6 C_A = Matrix6::Zero();
+  if (model_.added_mass.coriolis) {
+    C_A = AddedMassCoriolis(added_mass_O_, nu_r);
+    C += C_A;
+  }
+
+  // Linearly implicit step:  (M + dt (C(ν_r) − H(ν_r))) ν_r⁺ = M ν_r + dt τ.
+  // With C skew-symmetric, ν⁺ᵀ C ν⁺ = 0, so the Coriolis terms cannot add energy; with H a drag
+  // matrix the step cannot reverse a velocity (docs/integration.md).
+  const Matrix6& M = mass_matrix_;
+  const Matrix6 lhs = M + dt * (C - H);
+  const Vector6 rhs = M * nu_r + dt * tau;
+  const Vector6 nu_r_next = lhs.partialPivLu().solve(rhs);
+  if (!nu_r_next.allFinite()) return;  // bad input upstream (an effector's NaN): leave the body
+
+  // Diagnostics, with the velocity the substep ends with.
+  wrenches_.damping = Wrench::FromVector(H * nu_r_next + tau_terms);
+  wrenches_.rigid_body_coriolis = Wrench::FromVector(-C_RB * nu_r_next);
+  wrenches_.added_mass_coriolis = Wrench::FromVector(-C_A * nu_r_next);
+  wrenches_.added_mass_inertia = Wrench::FromVector(-added_mass_O_ * (nu_r_next - nu_r) / dt);
+  wrenches_.effectors = out.wrench;
+  wrenches_.contact = out.contact_wrench;
+
+  // Back to Bullet. Bullet will next rotate the body by exp(dt S(ω)); express the new body-frame
+  // velocity with that orientation so the next substep reads back exactly ν_r⁺ (docs/integration.md).
+  const Vector3 w_next_W = s.R_WS * nu_r_next.tail<3>();
+  const Matrix3 R_WS_next = RotationFromAngularVelocity(w_next_W, dt) * s.R_WS;
+  const Matrix3 R_WB_next = R_WS_next * model_.R_BS.transpose();
+  const Vector3 current_W = s.R_WS * s.current_S;
+  const Vector3 v_O_next_W = R_WS_next * nu_r_next.head<3>() + current_W;
+  const Vector3 v_B_next_W = v_O_next_W - w_next_W.cross(R_WB_next * p_BoO_B_);
+
+  const Matrix3 I_bullet_W = R_WB * bullet_inertia_B_.asDiagonal() * R_WB.transpose();
+  Vector3 impulse_W = bullet_mass_ * (v_B_next_W - v_read_W);
+  Vector3 angular_impulse_W = I_bullet_W * (w_next_W - w_read_W);
+  // Contact-borne forces go in with Bullet's mass, about the body origin.
+  const Vector3 contact_force_W = s.R_WS * out.contact_wrench.force;
+  const Vector3 contact_moment_W =
+      s.R_WS * out.contact_wrench.moment + (R_WB * p_BoO_B_).cross(contact_force_W);
+  impulse_W += dt * contact_force_W;
+  angular_impulse_W += dt * contact_moment_W;
+  body_->applyCentralImpulse(ToBullet(impulse_W));
+  body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
+
+  s.nu_r = nu_r_next;
+  s.nu = nu_r_next;
+  s.nu.head<3>() += s.current_S;
+}
+
+void HydrodynamicsAction::debugDraw(btIDebugDraw* drawer) {
+  if (drawer == nullptr) return;
+  const VehicleState& s = state_;
+  const Vector3 cg_W = s.PointWorld(s.center_of_gravity);
+  const Vector3 cb_W = s.PointWorld(s.center_of_buoyancy);
+  const double size = 0.1 * std::cbrt(model_.hydrostatics.displaced_volume);
+  drawer->drawSphere(ToBullet(cg_W), btScalar(size), btVector3(1, 0.2f, 0.2f));
+  drawer->drawSphere(ToBullet(cb_W), btScalar(size), btVector3(0.2f, 0.4f, 1));
+  const double k = settings_.debug_force_scale;
+  auto arrow = [&](const Vector3& from_W, const Vector3& force_S, const btVector3& color) {
+    const Vector3 to_W = from_W + k * (s.R_WS * force_S);
+    drawer->drawLine(ToBullet(from_W), ToBullet(to_W), color);
+  };
+  arrow(cg_W, wrenches_.weight.force, btVector3(1, 0.2f, 0.2f));
+  arrow(cb_W, wrenches_.buoyancy.force, btVector3(0.2f, 0.4f, 1));
+  arrow(s.p_WoO_W, wrenches_.damping.force, btVector3(1, 1, 0.2f));
+  arrow(s.p_WoO_W, wrenches_.effectors.force, btVector3(0.2f, 1, 0.2f));
+  arrow(s.p_WoO_W, wrenches_.added_mass_coriolis.force, btVector3(1, 0.2f, 1));
+}
+
+}  // namespace avalon

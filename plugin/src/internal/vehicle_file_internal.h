@@ -1,0 +1,14 @@
+// For loaders that read more of a vehicle file than its hydrodynamic model (avalon/vehicle.h).
+#pragma once
+
+#include "avalon/vehicle_model.h"
+#include "internal/config_reader.h"
+
+namespace avalon::internal {
+
+/// Reads the model sections of a vehicle document ([vehicle], [mass], [hydrostatics],
+/// [added_mass], [coefficients], [prime_coefficients], [cross_flow]), rejects unknown top-level
+/// sections other than [actuators] and [geometry] (left to their readers), and validates.
+VehicleModel ParseVehicleModelDocument(const ConfigDocument& doc);
+
+}  // namespace avalon::internal
