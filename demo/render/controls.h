@@ -1,0 +1,114 @@
+// Operator controls: the thesis's Table 4 (Zehner 1993, "User interface commands") and the demo's
+// own commands, mapped to the keyboard and to a gamepad (GLFW's standard gamepad layout). Input
+// becomes abstract OperatorCommands; the simulation maps commands to actuators.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace avalon {
+
+/// What the operator asked for. Thruster commands toggle: the first press runs the thruster in
+/// that direction, a second press stops it, the opposite direction reverses it.
+enum class OperatorCommand {
+  kPropulsorRpmUp,          ///< Table 4: SpaceBall forward, increase propulsor RPM
+  kPropulsorRpmDown,        ///< Table 4: SpaceBall back, decrease propulsor RPM
+  kPropulsorStop,           ///< Table 4: "S" key, stop propulsor
+  kRudderLeft,              ///< Table 4: SpaceBall rotate left, rudder for a turn to the left
+  kRudderRight,             ///< Table 4: SpaceBall rotate right, rudder for a turn to the right
+  kSternPlaneDive,          ///< §VII.A.1: SpaceBall z rotation, propulsor pitched nose down
+  kSternPlaneRise,          ///< §VII.A.1: SpaceBall z rotation, propulsor pitched nose up
+  kForwardTransverseLeft,   ///< Table 4: button 1, forward transverse thruster pushes left
+  kForwardTransverseRight,  ///< Table 4: button 4, forward transverse thruster pushes right
+  kAftTransverseLeft,       ///< Table 4: button 5, aft transverse thruster pushes left
+  kAftTransverseRight,      ///< Table 4: button 8, aft transverse thruster pushes right
+  kForwardVerticalUp,       ///< Table 4: button 3, forward vertical thruster pushes up
+  kForwardVerticalDown,     ///< Table 4: button 7, forward vertical thruster pushes down
+  kAftVerticalUp,           ///< Table 4: button 2, aft vertical thruster pushes up
+  kAftVerticalDown,         ///< Table 4: button 6, aft vertical thruster pushes down
+  kBallastPumpToggle,       ///< Table 4: "P" key, start/stop ballast pump
+  kSeaValveToggle,          ///< Table 4: "F" key, open/shut sea valve
+  kBallastRateUp,           ///< Table 4: up arrow, increase pump rate or flood rate
+  kBallastRateDown,         ///< Table 4: down arrow, decrease pump rate or flood rate
+  kCurrentToggle,           ///< Table 4: menu "Toggle Current", start/stop the preset current
+  kGridToggle,              ///< Table 4: menu "Reference Grid", show/hide the reference grid
+  kQuit,                    ///< Table 4: "Esc" key, stop the simulation
+  kSubmarineCourseLeft,     ///< §VII.A.2: left arrow, submarine ordered course -10°
+  kSubmarineCourseRight,    ///< §VII.A.2: right arrow, submarine ordered course +10°
+  kSubmarineAhead,          ///< §VII.A.2: "Q" key, submarine speed 4 knots
+  kSubmarineStop,           ///< §VII.A.2: "A" key, submarine all stop
+  kViewNext,                ///< cycle top → side → DSRV → chase → orbit
+  kViewTop,                 ///< the thesis's top view
+  kViewSide,                ///< the thesis's side view
+  kViewDsrv,                ///< the thesis's DSRV view
+  kViewChase,               ///< chase camera
+  kViewOrbit,               ///< free orbit camera
+  kPauseToggle,             ///< pause / resume the simulation
+  kTimeScaleUp,             ///< run faster (doubles the time scale)
+  kTimeScaleDown,           ///< run slower (halves the time scale)
+  kAutopilotToggle,         ///< docking autopilot on / off
+  kHelpToggle,              ///< show / hide the controls help overlay
+  kInstrumentsToggle,       ///< show / hide the instrument panel
+};
+inline constexpr int kOperatorCommandCount =
+    static_cast<int>(OperatorCommand::kInstrumentsToggle) + 1;
+
+/// Short identifier of a command ("propulsor_rpm_up"), for logs and scripted input.
+const char* OperatorCommandName(OperatorCommand command);
+
+/// GLFW's standard gamepad layout (GLFW_GAMEPAD_BUTTON_*, GLFW_GAMEPAD_AXIS_*).
+inline constexpr int kGamepadButtonCount = 15;
+inline constexpr int kGamepadAxisCount = 6;
+
+/// One command's bindings. key is a GLFW_KEY_* code; gamepad_button a GLFW_GAMEPAD_BUTTON_*
+/// code or -1; gamepad_axis a GLFW_GAMEPAD_AXIS_* code or -1, with axis_sign (+1 or -1) the
+/// direction of the stick (or trigger) that fires the command.
+struct ControlBinding {
+  OperatorCommand command;
+  int key;
+  const char* key_label;  ///< how the key reads on the keyboard ("P", "Up arrow")
+  int gamepad_button;
+  int gamepad_axis;
+  int axis_sign;
+  const char* gamepad_label;     ///< "" when there is no gamepad binding
+  const char* thesis_interface;  ///< Table 4's "Interface" column, or "" for new commands
+  const char* description;       ///< what the command does, in Table 4's words where it has them
+};
+
+/// Every binding, in Table 4's order followed by the demo's own commands; one entry a command.
+const std::vector<ControlBinding>& ControlBindings();
+/// The binding of a command (every command has one).
+const ControlBinding& BindingFor(OperatorCommand command);
+
+/// Maps a GLFW key press (action GLFW_PRESS or GLFW_REPEAT) to a command; false if unbound.
+/// Repeats fire only for the rate commands (RPM, rudder, stern plane, ballast rate, time scale).
+bool CommandForKey(int key, int action, OperatorCommand* command);
+
+/// A gamepad snapshot in GLFW's layout: buttons pressed, axes in [-1, 1] (triggers rest at -1).
+struct GamepadSnapshot {
+  std::array<bool, kGamepadButtonCount> buttons{};
+  std::array<float, kGamepadAxisCount> axes{0, 0, 0, 0, -1, -1};
+};
+
+/// Turns gamepad snapshots into commands: a button fires on press; a stick or trigger fires when
+/// pushed past the threshold and then repeats while held, like a key's auto-repeat.
+class GamepadMapper {
+ public:
+  static constexpr float kThreshold = 0.5f;      ///< stick deflection that counts as pushed
+  static constexpr double kRepeatPeriod = 0.15;  ///< [s] between repeats while held
+
+  /// Compares with the previous snapshot and appends the commands that fire to *commands.
+  /// dt is the time since the last call [s]. Non-finite axes count as centred.
+  void Update(const GamepadSnapshot& snapshot, double dt, std::vector<OperatorCommand>* commands);
+
+ private:
+  std::array<bool, kGamepadButtonCount> previous_buttons_{};
+  std::array<double, 2 * kGamepadAxisCount> held_time_{};  // per axis direction; < 0 idle
+  bool first_ = true;
+};
+
+/// The controls as a Markdown table (for the README and docs/demo.md).
+std::string ControlsMarkdownTable();
+
+}  // namespace avalon

@@ -1,0 +1,70 @@
+// The operator's instruments: a plain struct the simulation fills each frame, drawn by Overlay.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+
+namespace avalon {
+
+/// A fixed-capacity ring buffer of samples for a strip chart; never allocates after construction.
+class StripChart {
+ public:
+  static constexpr std::size_t kCapacity = 240;  ///< samples kept (the newest replace the oldest)
+
+  void Push(float value);
+  void Clear();
+  std::size_t size() const { return size_; }
+  /// Sample i, 0 the oldest kept.
+  float operator[](std::size_t i) const { return values_[(start() + i) % kCapacity]; }
+  /// For ImGui::PlotLines: the raw array and the index of the oldest sample.
+  const float* data() const { return values_.data(); }
+  int offset() const { return int(start()); }
+  float Min() const;
+  float Max() const;
+
+ private:
+  std::size_t start() const { return size_ < kCapacity ? 0 : next_; }
+  std::array<float, kCapacity> values_{};
+  std::size_t next_ = 0;
+  std::size_t size_ = 0;
+};
+
+/// A thruster's state for the panel.
+struct ThrusterState {
+  const char* name = "";  ///< e.g. "Fwd vertical"
+  float command = 0;      ///< in [-1, 1]: the commanded fraction of full thrust, signed
+};
+
+/// Everything the instrument panel shows. Angles in degrees are named so (marine convention:
+/// heading 0 north, 90 east; pitch positive bow up; roll positive starboard down).
+struct InstrumentPanel {
+  double depth = 0;            ///< below the surface [m], positive down
+  double altitude = 0;         ///< above the seabed [m]
+  double heading_deg = 0;      ///< [deg] in [0, 360)
+  double pitch_deg = 0;        ///< [deg]
+  double roll_deg = 0;         ///< [deg]
+  double speed = 0;            ///< through the water [m/s]
+  double propulsor_rpm = 0;    ///< [rpm], negative astern
+  double rudder_deg = 0;       ///< propulsor azimuth / rudder angle [deg], positive turns to port
+  double stern_plane_deg = 0;  ///< propulsor pitch / stern plane angle [deg], positive nose down
+  std::array<ThrusterState, 4> thrusters{
+      {{"Fwd transverse", 0}, {"Aft transverse", 0}, {"Fwd vertical", 0}, {"Aft vertical", 0}}};
+  double ballast_level = 0;  ///< fraction of the variable ballast tank that is full, [0, 1]
+  double ballast_rate = 0;   ///< pump or flood rate setting, fraction of maximum, [0, 1]
+  bool ballast_pump_running = false;
+  bool sea_valve_open = false;
+  std::string mating_state = "approach";  ///< the docking state machine's state name
+  double skirt_pressure = 0;              ///< absolute pressure in the mating skirt [Pa]
+  double sim_time = 0;                    ///< [s]
+  double real_time_factor = 1;            ///< simulated seconds per wall-clock second
+  double time_scale = 1;                  ///< the requested time scale
+  bool paused = false;
+  bool autopilot = false;
+  bool current_on = false;
+  std::string view_name = "top";
+  StripChart depth_history;  ///< [m]
+  StripChart pitch_history;  ///< [deg]
+};
+
+}  // namespace avalon

@@ -1,0 +1,192 @@
+#include "render/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <Eigen/Geometry>
+#include <assimp/Importer.hpp>
+
+#include "avalon/error.h"
+
+namespace avalon {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+// Appends a triangle with a flat normal (used by the primitives with hard edges).
+void AddFlatTriangle(MeshData* mesh, const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+                     const Eigen::Vector3f& c) {
+  const Eigen::Vector3f n = (b - a).cross(c - a).normalized();
+  const auto base = static_cast<std::uint32_t>(mesh->positions.size());
+  for (const Eigen::Vector3f* p : {&a, &b, &c}) {
+    mesh->positions.push_back(*p);
+    mesh->normals.push_back(n);
+  }
+  mesh->indices.insert(mesh->indices.end(), {base, base + 1, base + 2});
+}
+
+}  // namespace
+
+Eigen::Vector3f MeshData::BoundsMin() const {
+  if (positions.empty()) return Eigen::Vector3f::Zero();
+  Eigen::Vector3f lo = positions.front();
+  for (const auto& p : positions) lo = lo.cwiseMin(p);
+  return lo;
+}
+
+Eigen::Vector3f MeshData::BoundsMax() const {
+  if (positions.empty()) return Eigen::Vector3f::Zero();
+  Eigen::Vector3f hi = positions.front();
+  for (const auto& p : positions) hi = hi.cwiseMax(p);
+  return hi;
+}
+
+MeshData LoadMesh(const std::string& path, float crease_angle) {
+  if (!std::ifstream(path).good()) throw ConfigError(path, 0, "", "cannot open mesh file");
+  Assimp::Importer importer;
+  // Each face gets its own vertices first; smooth normals then rejoin faces across soft edges only.
+  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, crease_angle * 180.0f / kPi);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
+                aiProcess_DropNormals | aiProcess_FindInvalidData | aiProcess_FindDegenerates |
+                aiProcess_SortByPType);
+  if (scene == nullptr) throw ConfigError(path, 0, "", importer.GetErrorString());
+  MeshData mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* in = scene->mMeshes[m];
+    if ((in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+    const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+    for (unsigned v = 0; v < in->mNumVertices; ++v) {
+      const aiVector3D& p = in->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        throw ConfigError(path, 0, "vertex " + std::to_string(v), "coordinate is not finite");
+      }
+      mesh.positions.emplace_back(p.x, p.y, p.z);
+      Eigen::Vector3f n = Eigen::Vector3f::UnitZ();
+      if (in->HasNormals()) {
+        const aiVector3D& q = in->mNormals[v];
+        const Eigen::Vector3f candidate(q.x, q.y, q.z);
+        if (candidate.allFinite() && candidate.norm() > 0.5f) n = candidate.normalized();
+      }
+      mesh.normals.push_back(n);
+    }
+    for (unsigned f = 0; f < in->mNumFaces; ++f) {
+      const aiFace& face = in->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (unsigned k = 0; k < 3; ++k) mesh.indices.push_back(base + face.mIndices[k]);
+    }
+  }
+  if (mesh.indices.empty()) throw ConfigError(path, 0, "", "mesh has no triangles");
+  return mesh;
+}
+
+MeshData MakeBox(const Eigen::Vector3f& half_extents) {
+  MeshData mesh;
+  const Eigen::Vector3f& h = half_extents;
+  // Two triangles per face, counter-clockwise seen from outside.
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float sign : {-1.0f, 1.0f}) {
+      const int u = (axis + 1) % 3;
+      const int v = (axis + 2) % 3;
+      Eigen::Vector3f c[4];
+      const float us[4] = {-1, 1, 1, -1};
+      const float vs[4] = {-1, -1, 1, 1};
+      for (int k = 0; k < 4; ++k) {
+        c[k][axis] = sign * h[axis];
+        c[k][u] = us[k] * h[u];
+        c[k][v] = vs[k] * h[v];
+      }
+      if (sign > 0) {
+        AddFlatTriangle(&mesh, c[0], c[1], c[2]);
+        AddFlatTriangle(&mesh, c[0], c[2], c[3]);
+      } else {
+        AddFlatTriangle(&mesh, c[0], c[2], c[1]);
+        AddFlatTriangle(&mesh, c[0], c[3], c[2]);
+      }
+    }
+  }
+  return mesh;
+}
+
+MeshData MakeEllipsoid(const Eigen::Vector3f& radii, int segments, int rings) {
+  MeshData mesh;
+  segments = std::max(segments, 3);
+  rings = std::max(rings, 2);
+  for (int r = 0; r <= rings; ++r) {
+    const float theta = kPi * float(r) / float(rings);
+    for (int s = 0; s <= segments; ++s) {
+      const float phi = 2.0f * kPi * float(s) / float(segments);
+      const Eigen::Vector3f unit(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                 std::cos(theta));
+      mesh.positions.push_back(unit.cwiseProduct(radii));
+      // The normal of an ellipsoid is the gradient of (x/a)^2 + (y/b)^2 + (z/c)^2.
+      mesh.normals.push_back(unit.cwiseQuotient(radii).normalized());
+    }
+  }
+  const auto row = static_cast<std::uint32_t>(segments + 1);
+  for (int r = 0; r < rings; ++r) {
+    for (int s = 0; s < segments; ++s) {
+      const std::uint32_t a = std::uint32_t(r) * row + std::uint32_t(s);
+      const std::uint32_t b = a + row;
+      mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  }
+  return mesh;
+}
+
+MeshData MakeCylinder(float radius, float length, int segments) {
+  MeshData mesh;
+  segments = std::max(segments, 3);
+  for (int s = 0; s < segments; ++s) {
+    const float a0 = 2.0f * kPi * float(s) / float(segments);
+    const float a1 = 2.0f * kPi * float(s + 1) / float(segments);
+    const Eigen::Vector3f d0(std::cos(a0), std::sin(a0), 0);
+    const Eigen::Vector3f d1(std::cos(a1), std::sin(a1), 0);
+    const Eigen::Vector3f top(0, 0, length);
+    // Side quad with smooth normals.
+    const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(),
+                          {radius * d0, radius * d1, radius * d1 + top, radius * d0 + top});
+    mesh.normals.insert(mesh.normals.end(), {d0, d1, d1, d0});
+    mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    AddFlatTriangle(&mesh, top, radius * d0 + top, radius * d1 + top);
+    AddFlatTriangle(&mesh, Eigen::Vector3f::Zero(), radius * d1, radius * d0);
+  }
+  return mesh;
+}
+
+MeshData MakeTerrain(float size, int divisions, float relief) {
+  MeshData mesh;
+  divisions = std::max(divisions, 1);
+  const float step = size / float(divisions);
+  // Sum of a few incommensurate waves: smooth, deterministic, and free of visible tiling.
+  auto height = [relief](float x, float y) {
+    return relief *
+           (0.5f * std::sin(0.11f * x + 0.3f) * std::cos(0.07f * y) +
+            0.3f * std::sin(0.23f * y + 0.17f * x) + 0.2f * std::cos(0.41f * x - 0.29f * y));
+  };
+  for (int j = 0; j <= divisions; ++j) {
+    for (int i = 0; i <= divisions; ++i) {
+      const float x = -0.5f * size + step * float(i);
+      const float y = -0.5f * size + step * float(j);
+      mesh.positions.emplace_back(x, y, height(x, y));
+      const float e = 0.5f * step;
+      const Eigen::Vector3f n(height(x - e, y) - height(x + e, y),
+                              height(x, y - e) - height(x, y + e), 2.0f * e);
+      mesh.normals.push_back(n.normalized());
+    }
+  }
+  const auto row = static_cast<std::uint32_t>(divisions + 1);
+  for (int j = 0; j < divisions; ++j) {
+    for (int i = 0; i < divisions; ++i) {
+      const std::uint32_t a = std::uint32_t(j) * row + std::uint32_t(i);
+      mesh.indices.insert(mesh.indices.end(), {a, a + 1, a + row + 1, a, a + row + 1, a + row});
+    }
+  }
+  return mesh;
+}
+
+}  // namespace avalon

@@ -1,0 +1,41 @@
+// Triangle meshes for the renderer: loaded from OFF files (through assimp) or built from
+// primitives.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace avalon {
+
+/// An indexed triangle mesh in its own frame M [m]. Normals are per vertex, unit length; the
+/// renderer shades both faces, so inconsistent winding in a source file still draws.
+struct MeshData {
+  std::vector<Eigen::Vector3f> positions;  ///< vertex positions in M [m]
+  std::vector<Eigen::Vector3f> normals;    ///< unit normals in M, one per position
+  std::vector<std::uint32_t> indices;      ///< three per triangle, into positions
+
+  std::size_t TriangleCount() const { return indices.size() / 3; }
+  /// Axis-aligned bounds in M [m]; both zero for an empty mesh.
+  Eigen::Vector3f BoundsMin() const;
+  Eigen::Vector3f BoundsMax() const;
+};
+
+/// Reads an OFF (or any assimp-readable) mesh. Faces are triangulated; shared vertices are split
+/// where the face normals differ by more than crease_angle [rad], so hard edges stay hard.
+/// Throws avalon::ConfigError naming the file for a missing, empty or malformed file.
+MeshData LoadMesh(const std::string& path, float crease_angle = 0.6f);
+
+/// A box centred on the origin with the given half extents [m].
+MeshData MakeBox(const Eigen::Vector3f& half_extents);
+/// An ellipsoid centred on the origin with semi-axes radii [m] (x, y, z).
+MeshData MakeEllipsoid(const Eigen::Vector3f& radii, int segments = 32, int rings = 16);
+/// A closed cylinder of the given radius and length [m], axis along z, from z = 0 to z = length.
+MeshData MakeCylinder(float radius, float length, int segments = 32);
+/// A square terrain patch in the x-y plane (z up) of side size [m], divisions cells a side, with
+/// gentle deterministic undulation of amplitude relief [m].
+MeshData MakeTerrain(float size, int divisions, float relief);
+
+}  // namespace avalon

@@ -1,0 +1,510 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "render/internal/gl_program.h"
+
+namespace avalon {
+namespace internal {
+namespace {
+
+// Shared GLSL: the water's colour seen along a direction, the Beer-Lambert fog, and the light the
+// floodlight beams scatter towards the eye (single scattering, marched in a few steps).
+constexpr const char* kWaterGlsl = R"(
+uniform vec3 u_eye;
+uniform vec3 u_up;
+uniform vec3 u_water;
+uniform vec3 u_extinction;
+uniform float u_ambient;
+uniform float u_beam_scatter;
+uniform int u_light_count;
+uniform vec3 u_light_pos[4];
+uniform vec3 u_light_dir[4];
+uniform vec3 u_light_colour[4];
+uniform float u_light_cos_inner[4];
+uniform float u_light_cos_outer[4];
+uniform float u_light_range[4];
+
+vec3 WaterColour(vec3 dir) {
+  // Brighter towards the surface, dark below: the downwelling light of open water.
+  float h = dot(dir, u_up);
+  return u_water * (0.25 + 1.1 * smoothstep(-0.5, 1.0, h)) * (0.4 + 2.0 * u_ambient);
+}
+
+vec3 LightRadiance(int i, vec3 p, out vec3 l) {
+  vec3 d = u_light_pos[i] - p;
+  float dist = max(length(d), 1e-3);
+  l = d / dist;
+  float cone = smoothstep(u_light_cos_outer[i], u_light_cos_inner[i], dot(-l, u_light_dir[i]));
+  float r = dist / u_light_range[i];
+  return u_light_colour[i] * cone / (1.0 + r * r) * exp(-u_extinction * dist);
+}
+
+vec3 BeamScatter(vec3 p_end) {
+  if (u_beam_scatter <= 0.0 || u_light_count == 0) return vec3(0.0);
+  vec3 ray = p_end - u_eye;
+  float len = min(length(ray), 40.0);
+  vec3 dir = normalize(ray);
+  const int kSteps = 8;
+  float step_len = len / float(kSteps);
+  vec3 sum = vec3(0.0);
+  for (int s = 0; s < kSteps; ++s) {
+    // Jitter-free midpoints: stable images for the golden tests.
+    float t = (float(s) + 0.5) * step_len;
+    vec3 p = u_eye + dir * t;
+    vec3 l;
+    for (int i = 0; i < u_light_count; ++i) {
+      sum += LightRadiance(i, p, l) * exp(-u_extinction * t);
+    }
+  }
+  return sum * step_len * u_beam_scatter * 0.02;
+}
+
+vec3 Fog(vec3 colour, vec3 p) {
+  vec3 d = p - u_eye;
+  float dist = length(d);
+  vec3 transmittance = exp(-u_extinction * dist);
+  return colour * transmittance + WaterColour(d / max(dist, 1e-4)) * (1.0 - transmittance) +
+         BeamScatter(p);
+}
+
+vec4 Display(vec3 c) {
+  // Soft filmic shoulder, then sRGB-like gamma.
+  c = c / (1.0 + 0.6 * c);
+  return vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+}
+)";
+
+constexpr const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_model;
+uniform mat4 u_normal_matrix;
+uniform mat4 u_view_projection;
+out vec3 v_position;
+out vec3 v_normal;
+void main() {
+  vec4 p = u_model * vec4(a_position, 1.0);
+  v_position = p.xyz;
+  v_normal = mat3(u_normal_matrix) * a_normal;
+  gl_Position = u_view_projection * p;
+}
+)";
+
+constexpr const char* kMeshFragment = R"(
+in vec3 v_position;
+in vec3 v_normal;
+uniform vec3 u_albedo;
+uniform float u_specular;
+uniform float u_shininess;
+uniform float u_emissive;
+out vec4 frag_colour;
+void main() {
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = normalize(u_eye - v_position);
+  float sky = 0.5 + 0.5 * dot(n, u_up);
+  vec3 ambient = u_ambient * (0.04 + 3.0 * u_water) * (0.25 + 0.75 * sky);
+  vec3 diffuse = vec3(0.0);
+  vec3 specular = vec3(0.0);
+  for (int i = 0; i < u_light_count; ++i) {
+    vec3 l;
+    vec3 radiance = 2.5 * LightRadiance(i, v_position, l);
+    diffuse += radiance * max(dot(n, l), 0.0);
+    vec3 h = normalize(l + v);
+    specular += radiance * u_specular * pow(max(dot(n, h), 0.0), u_shininess);
+  }
+  vec3 colour = u_albedo * (ambient + diffuse + u_emissive) + specular;
+  frag_colour = Display(Fog(colour, v_position));
+}
+)";
+
+constexpr const char* kBackgroundVertex = R"(#version 330 core
+out vec2 v_ndc;
+void main() {
+  // One triangle covering the screen, at the far plane.
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
+  v_ndc = p;
+  gl_Position = vec4(p, 1.0, 1.0);
+}
+)";
+
+constexpr const char* kBackgroundFragment = R"(
+in vec2 v_ndc;
+uniform mat4 u_inverse_view_projection;
+out vec4 frag_colour;
+void main() {
+  vec4 p = u_inverse_view_projection * vec4(v_ndc, 1.0, 1.0);
+  vec3 dir = normalize(p.xyz / p.w - u_eye);
+  frag_colour = Display(WaterColour(dir) + BeamScatter(u_eye + dir * 40.0));
+}
+)";
+
+constexpr const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec4 a_colour;
+uniform mat4 u_view_projection;
+uniform float u_point_scale;
+out vec3 v_position;
+out vec4 v_colour;
+void main() {
+  v_position = a_position;
+  v_colour = a_colour;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+  gl_PointSize = clamp(u_point_scale / max(gl_Position.w, 0.1), 1.0, 4.0);
+}
+)";
+
+constexpr const char* kLineFragment = R"(
+in vec3 v_position;
+in vec4 v_colour;
+out vec4 frag_colour;
+void main() {
+  vec3 d = v_position - u_eye;
+  vec3 transmittance = exp(-u_extinction * length(d));
+  vec3 c = v_colour.rgb * transmittance;
+  // Lines and particles are drawn over the scene, fading with distance like everything else.
+  frag_colour = vec4(pow(clamp(c / (1.0 + 0.6 * c), 0.0, 1.0), vec3(1.0 / 2.2)),
+                     v_colour.a * dot(transmittance, vec3(0.2, 0.5, 0.3)));
+}
+)";
+
+std::string FragmentSource(const char* body) {
+  return std::string("#version 330 core\n") + kWaterGlsl + body;
+}
+
+struct GpuMesh {
+  unsigned vao = 0;
+  unsigned vbo = 0;
+  unsigned ebo = 0;
+  int index_count = 0;
+};
+
+struct LineVertex {
+  float position[3];
+  float colour[4];
+};
+
+// Deterministic pseudo-random numbers in [0, 1) (a fixed linear congruential sequence).
+float Hash(std::uint32_t* state) {
+  *state = *state * 1664525u + 1013904223u;
+  return float(*state >> 8) / float(1u << 24);
+}
+
+constexpr int kSnowParticles = 1500;
+constexpr float kSnowBox = 30.0f;  // particles fill a cube of this side around the eye [m]
+
+}  // namespace
+
+class RendererImpl {
+ public:
+  RendererImpl(GlProcLoader loader, int msaa_samples)
+      : gl_(LoadGlApi(loader)), samples_(std::max(1, msaa_samples)) {
+    mesh_program_ = GlProgram(gl_, kMeshVertex, FragmentSource(kMeshFragment).c_str());
+    background_program_ =
+        GlProgram(gl_, kBackgroundVertex, FragmentSource(kBackgroundFragment).c_str());
+    line_program_ = GlProgram(gl_, kLineVertex, FragmentSource(kLineFragment).c_str());
+    gl_.GenVertexArrays(1, &empty_vao_);
+    gl_.GenVertexArrays(1, &line_vao_);
+    gl_.GenBuffers(1, &line_vbo_);
+    gl_.BindVertexArray(line_vao_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+    gl_.EnableVertexAttribArray(0);
+    gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), nullptr);
+    gl_.EnableVertexAttribArray(1);
+    gl_.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                            reinterpret_cast<void*>(offsetof(LineVertex, colour)));
+    gl_.BindVertexArray(0);
+    std::uint32_t seed = 12345u;
+    snow_seeds_.resize(kSnowParticles);
+    for (auto& p : snow_seeds_) p = Eigen::Vector3f(Hash(&seed), Hash(&seed), Hash(&seed));
+    line_vertices_.reserve(4 * 64 + kSnowParticles);
+  }
+
+  ~RendererImpl() {
+    for (GpuMesh& m : meshes_) {
+      gl_.DeleteVertexArrays(1, &m.vao);
+      gl_.DeleteBuffers(1, &m.vbo);
+      gl_.DeleteBuffers(1, &m.ebo);
+    }
+    gl_.DeleteVertexArrays(1, &empty_vao_);
+    gl_.DeleteVertexArrays(1, &line_vao_);
+    gl_.DeleteBuffers(1, &line_vbo_);
+    ReleaseTargets();
+  }
+
+  const GlApi& gl() const { return gl_; }
+
+  void Draw(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
+            int width, int height, unsigned target) {
+    if (width <= 0 || height <= 0) return;
+    UploadNewMeshes(scene);
+    const bool multisample = samples_ > 1 && EnsureTargets(width, height);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, multisample ? msaa_fbo_ : target);
+    gl_.Viewport(0, 0, width, height);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LEQUAL);
+    gl_.DepthMask(GL_TRUE);
+    gl_.Disable(GL_BLEND);
+    gl_.Disable(GL_CULL_FACE);
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.ClearColor(0, 0, 0, 1);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    const Eigen::Matrix4f view_projection =
+        ProjectionMatrix(camera, double(width) / double(height)) * ViewMatrix(camera);
+
+    SetWaterUniforms(mesh_program_, scene, camera, options.look);
+    gl_.UniformMatrix4fv(mesh_program_.Uniform("u_view_projection"), 1, GL_FALSE,
+                         view_projection.data());
+    for (const RenderObject& object : scene.objects()) {
+      if (!object.visible || object.mesh >= meshes_.size()) continue;
+      const GpuMesh& mesh = meshes_[object.mesh];
+      Eigen::Matrix4d model = object.X_WO.matrix();
+      model.block<3, 3>(0, 0) = object.X_WO.linear() * object.scale.asDiagonal();
+      Eigen::Matrix4f normal_matrix = Eigen::Matrix4f::Identity();
+      normal_matrix.block<3, 3>(0, 0) =
+          (object.X_WO.linear() * object.scale.cwiseInverse().asDiagonal()).cast<float>();
+      const Eigen::Matrix4f model_f = model.cast<float>();
+      gl_.UniformMatrix4fv(mesh_program_.Uniform("u_model"), 1, GL_FALSE, model_f.data());
+      gl_.UniformMatrix4fv(mesh_program_.Uniform("u_normal_matrix"), 1, GL_FALSE,
+                           normal_matrix.data());
+      const Material& m = object.material;
+      gl_.Uniform3fv(mesh_program_.Uniform("u_albedo"), 1, m.albedo.data());
+      gl_.Uniform1f(mesh_program_.Uniform("u_specular"), m.specular);
+      gl_.Uniform1f(mesh_program_.Uniform("u_shininess"), std::max(m.shininess, 1.0f));
+      gl_.Uniform1f(mesh_program_.Uniform("u_emissive"), m.emissive);
+      gl_.BindVertexArray(mesh.vao);
+      gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    }
+
+    // The water behind everything, drawn where nothing else was (depth test at the far plane).
+    SetWaterUniforms(background_program_, scene, camera, options.look);
+    const Eigen::Matrix4f inverse = view_projection.inverse();
+    gl_.UniformMatrix4fv(background_program_.Uniform("u_inverse_view_projection"), 1, GL_FALSE,
+                         inverse.data());
+    gl_.BindVertexArray(empty_vao_);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+
+    DrawLinesAndSnow(scene, camera, options, view_projection, height);
+
+    gl_.BindVertexArray(0);
+    gl_.UseProgram(0);
+    if (multisample) {
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+      gl_.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+    }
+  }
+
+ private:
+  void UploadNewMeshes(const RenderScene& scene) {
+    while (meshes_.size() < scene.meshes().size()) {
+      const MeshData& data = scene.meshes()[meshes_.size()];
+      std::vector<float> interleaved;
+      interleaved.reserve(6 * data.positions.size());
+      for (std::size_t i = 0; i < data.positions.size(); ++i) {
+        const Eigen::Vector3f n =
+            i < data.normals.size() ? data.normals[i] : Eigen::Vector3f::UnitZ();
+        interleaved.insert(interleaved.end(), {data.positions[i].x(), data.positions[i].y(),
+                                               data.positions[i].z(), n.x(), n.y(), n.z()});
+      }
+      GpuMesh mesh;
+      gl_.GenVertexArrays(1, &mesh.vao);
+      gl_.GenBuffers(1, &mesh.vbo);
+      gl_.GenBuffers(1, &mesh.ebo);
+      gl_.BindVertexArray(mesh.vao);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)),
+                     interleaved.data(), GL_STATIC_DRAW);
+      gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.ebo);
+      gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                     GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(),
+                     GL_STATIC_DRAW);
+      gl_.EnableVertexAttribArray(0);
+      gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+      gl_.EnableVertexAttribArray(1);
+      gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                              reinterpret_cast<void*>(3 * sizeof(float)));
+      gl_.BindVertexArray(0);
+      mesh.index_count = int(data.indices.size());
+      meshes_.push_back(mesh);
+    }
+  }
+
+  // The multisampled colour and depth targets, resized with the output.
+  bool EnsureTargets(int width, int height) {
+    if (msaa_fbo_ != 0 && width == target_width_ && height == target_height_) return true;
+    ReleaseTargets();
+    gl_.GenFramebuffers(1, &msaa_fbo_);
+    gl_.GenRenderbuffers(2, msaa_rbo_);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_rbo_[0]);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_rbo_[1]);
+    gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width,
+                                       height);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                msaa_rbo_[0]);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_rbo_[1]);
+    const bool complete = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (!complete) {
+      // Fall back to drawing straight into the target, without anti-aliasing.
+      ReleaseTargets();
+      samples_ = 1;
+      return false;
+    }
+    target_width_ = width;
+    target_height_ = height;
+    return true;
+  }
+
+  void ReleaseTargets() {
+    if (msaa_fbo_ == 0) return;
+    gl_.DeleteFramebuffers(1, &msaa_fbo_);
+    gl_.DeleteRenderbuffers(2, msaa_rbo_);
+    msaa_fbo_ = 0;
+    msaa_rbo_[0] = msaa_rbo_[1] = 0;
+  }
+
+  void SetWaterUniforms(const GlProgram& program, const RenderScene& scene,
+                        const CameraPose& camera, const UnderwaterLook& look) {
+    gl_.UseProgram(program.id());
+    const Eigen::Vector3f eye = camera.eye_W.cast<float>();
+    const Eigen::Vector3f up = scene.up_W().cast<float>();
+    gl_.Uniform3fv(program.Uniform("u_eye"), 1, eye.data());
+    gl_.Uniform3fv(program.Uniform("u_up"), 1, up.data());
+    gl_.Uniform3fv(program.Uniform("u_water"), 1, look.water_colour.data());
+    const Eigen::Vector3f extinction = look.extinction.cwiseMax(0.0f);
+    gl_.Uniform3fv(program.Uniform("u_extinction"), 1, extinction.data());
+    gl_.Uniform1f(program.Uniform("u_ambient"), std::max(look.ambient, 0.0f));
+    gl_.Uniform1f(program.Uniform("u_beam_scatter"), std::max(look.beam_scatter, 0.0f));
+    const int count = int(std::min(scene.lights().size(), RenderScene::kMaxLights));
+    float pos[12] = {}, dir[12] = {}, colour[12] = {}, cos_inner[4] = {}, cos_outer[4] = {},
+          range[4] = {};
+    for (int i = 0; i < count; ++i) {
+      const SpotLight& light = scene.lights()[std::size_t(i)];
+      const Eigen::Vector3f p = scene.LightPosition_W(std::size_t(i)).cast<float>();
+      const Eigen::Vector3f d = scene.LightDirection_W(std::size_t(i)).cast<float>();
+      for (int k = 0; k < 3; ++k) {
+        pos[3 * i + k] = p[k];
+        dir[3 * i + k] = d[k];
+        colour[3 * i + k] = light.colour[k];
+      }
+      cos_inner[i] = float(std::cos(light.inner_angle));
+      cos_outer[i] = float(std::cos(light.outer_angle));
+      range[i] = float(light.range);
+    }
+    gl_.Uniform1i(program.Uniform("u_light_count"), count);
+    gl_.Uniform3fv(program.Uniform("u_light_pos"), 4, pos);
+    gl_.Uniform3fv(program.Uniform("u_light_dir"), 4, dir);
+    gl_.Uniform3fv(program.Uniform("u_light_colour"), 4, colour);
+    gl_.Uniform1fv(program.Uniform("u_light_cos_inner"), 4, cos_inner);
+    gl_.Uniform1fv(program.Uniform("u_light_cos_outer"), 4, cos_outer);
+    gl_.Uniform1fv(program.Uniform("u_light_range"), 4, range);
+  }
+
+  void DrawLinesAndSnow(const RenderScene& scene, const CameraPose& camera,
+                        const DrawOptions& options, const Eigen::Matrix4f& view_projection,
+                        int height) {
+    line_vertices_.clear();
+    const Eigen::Vector3d up = scene.up_W();
+    int grid_vertices = 0;
+    if (options.show_grid && options.grid_spacing > 0 && options.grid_half_lines >= 1) {
+      // The thesis's red reference grid: level, centred on the DSRV.
+      Eigen::Vector3d a = options.grid_axis_W - options.grid_axis_W.dot(up) * up;
+      if (a.norm() < 1e-6) a = up.unitOrthogonal();
+      a.normalize();
+      const Eigen::Vector3d b = up.cross(a);
+      const int n = std::min(options.grid_half_lines, 32);
+      const double extent = options.grid_spacing * n;
+      for (int i = -n; i <= n; ++i) {
+        const double offset = options.grid_spacing * i;
+        const float alpha = i == 0 ? 1.0f : 0.7f;
+        for (const auto& [along, across] : {std::pair{a, b}, std::pair{b, a}}) {
+          const Eigen::Vector3d p0 = options.grid_centre_W + across * offset - along * extent;
+          const Eigen::Vector3d p1 = options.grid_centre_W + across * offset + along * extent;
+          for (const Eigen::Vector3d* p : {&p0, &p1}) {
+            line_vertices_.push_back(
+                {{float(p->x()), float(p->y()), float(p->z())}, {1.0f, 0.08f, 0.05f, alpha}});
+          }
+        }
+      }
+      grid_vertices = int(line_vertices_.size());
+    }
+    int snow_count = 0;
+    if (options.look.marine_snow > 0) {
+      // Particles fill a cube around the eye, wrapping as the eye moves, and sink slowly.
+      snow_count = std::min(kSnowParticles, int(kSnowParticles * options.look.marine_snow));
+      const Eigen::Vector3f eye = camera.eye_W.cast<float>();
+      const Eigen::Vector3f sink = -scene.up_W().cast<float>() * float(0.03 * options.time);
+      for (int i = 0; i < snow_count; ++i) {
+        Eigen::Vector3f p;
+        for (int k = 0; k < 3; ++k) {
+          const float u = snow_seeds_[std::size_t(i)][k] * kSnowBox + sink[k] - eye[k];
+          const float wrapped = u - kSnowBox * std::floor(u / kSnowBox);
+          p[k] = eye[k] + wrapped - 0.5f * kSnowBox;
+        }
+        line_vertices_.push_back({{p.x(), p.y(), p.z()}, {0.75f, 0.8f, 0.75f, 0.55f}});
+      }
+    }
+    if (line_vertices_.empty()) return;
+    SetWaterUniforms(line_program_, scene, camera, options.look);
+    gl_.UniformMatrix4fv(line_program_.Uniform("u_view_projection"), 1, GL_FALSE,
+                         view_projection.data());
+    gl_.Uniform1f(line_program_.Uniform("u_point_scale"), float(height) / 240.0f);
+    gl_.Enable(GL_BLEND);
+    gl_.BlendEquation(GL_FUNC_ADD);
+    gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl_.Enable(GL_PROGRAM_POINT_SIZE);
+    gl_.DepthMask(GL_FALSE);
+    gl_.BindVertexArray(line_vao_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+    gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(line_vertices_.size() * sizeof(LineVertex)),
+                   line_vertices_.data(), GL_STREAM_DRAW);
+    if (grid_vertices > 0) gl_.DrawArrays(GL_LINES, 0, grid_vertices);
+    if (snow_count > 0) gl_.DrawArrays(GL_POINTS, grid_vertices, snow_count);
+    gl_.DepthMask(GL_TRUE);
+    gl_.Disable(GL_BLEND);
+  }
+
+  GlApi gl_;
+  int samples_;
+  GlProgram mesh_program_;
+  GlProgram background_program_;
+  GlProgram line_program_;
+  std::vector<GpuMesh> meshes_;
+  unsigned empty_vao_ = 0;
+  unsigned line_vao_ = 0;
+  unsigned line_vbo_ = 0;
+  unsigned msaa_fbo_ = 0;
+  unsigned msaa_rbo_[2] = {0, 0};
+  int target_width_ = 0;
+  int target_height_ = 0;
+  std::vector<Eigen::Vector3f> snow_seeds_;
+  std::vector<LineVertex> line_vertices_;
+};
+
+}  // namespace internal
+
+Renderer::Renderer(GlProcLoader loader, int msaa_samples)
+    : impl_(std::make_unique<internal::RendererImpl>(loader, msaa_samples)) {}
+
+Renderer::~Renderer() = default;
+
+void Renderer::Draw(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
+                    int width, int height, unsigned target_framebuffer) {
+  impl_->Draw(scene, camera, options, width, height, target_framebuffer);
+}
+
+const internal::GlApi& Renderer::gl() const { return impl_->gl(); }
+
+}  // namespace avalon

@@ -1,0 +1,64 @@
+// The OpenGL 3.3 core renderer shared by the offscreen (OSMesa) and window (GLFW) backends.
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "render/camera.h"
+#include "render/gl_api.h"
+#include "render/scene.h"
+
+namespace avalon {
+
+/// The underwater look: light and colour are absorbed along every path through the water
+/// (Beer-Lambert, per colour channel, red first), so distant things fade into the water colour.
+struct UnderwaterLook {
+  Eigen::Vector3f water_colour{0.015f, 0.11f, 0.14f};  ///< colour of distant water, linear RGB
+  Eigen::Vector3f extinction{0.30f, 0.050f, 0.040f};   ///< per-channel extinction [1/m], >= 0
+  float ambient = 0.30f;      ///< dim downwelling daylight left at depth, >= 0 (0: none)
+  float beam_scatter = 0.6f;  ///< strength of the visible floodlight beams in the water, >= 0
+  float marine_snow = 1.0f;   ///< density of drifting particles, 0 disables
+};
+
+/// Per-frame drawing options.
+struct DrawOptions {
+  UnderwaterLook look;
+  bool show_grid = false;  ///< the thesis's reference grid around the DSRV
+  /// Grid centre [m] and axes: a level square grid, drawn in the plane through the centre that is
+  /// perpendicular to the world up, with lines along grid_axis_W (made horizontal here).
+  Eigen::Vector3d grid_centre_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d grid_axis_W = Eigen::Vector3d::UnitX();
+  double grid_spacing = 2.0;  ///< between lines [m], > 0
+  int grid_half_lines = 8;    ///< lines each side of the centre, >= 1
+  double time = 0;            ///< simulation time [s]; the marine snow drifts with it
+};
+
+namespace internal {
+class RendererImpl;
+}
+
+/// Draws a RenderScene into the current framebuffer. Needs a current OpenGL 3.3 core context for
+/// its whole life (construction, Draw and destruction).
+class Renderer {
+ public:
+  /// @param loader the context's GetProcAddress.
+  /// @param msaa_samples multisample anti-aliasing samples (1 disables).
+  /// Throws std::runtime_error if a GL entry point is missing or a shader fails to compile.
+  Renderer(GlProcLoader loader, int msaa_samples = 4);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Renders the scene into framebuffer target_framebuffer (0: the default one), of width × height
+  /// pixels. Uploads meshes added since the last call. Never throws.
+  void Draw(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
+            int width, int height, unsigned target_framebuffer = 0);
+
+  const internal::GlApi& gl() const;
+
+ private:
+  std::unique_ptr<internal::RendererImpl> impl_;
+};
+
+}  // namespace avalon
