@@ -1,1 +1,23 @@
-# The asset generator.
+# The asset generator: writes assets/meshes/*.off and features.toml (plain C++17 and Eigen; it
+# does not use the avalon library). Regenerate with
+#   avalon-make-assets ${PROJECT_SOURCE_DIR}/assets/meshes
+add_executable(avalon-make-assets
+  make_assets/main.cc
+  make_assets/assets.cc
+  make_assets/dsrv.cc
+  make_assets/submarine.cc
+  make_assets/scenery.cc
+  make_assets/shapes.cc
+  make_assets/triangle_mesh.cc)
+target_link_libraries(avalon-make-assets PRIVATE Eigen3::Eigen)
+avalon_set_warnings(avalon-make-assets)
+
+if(AVALON_BUILD_TESTS)
+  # The committed meshes must be what the generator makes, closed and outward facing; and the
+  # checks must be able to fail.
+  add_test(NAME assets_are_up_to_date
+           COMMAND avalon-make-assets --check ${PROJECT_SOURCE_DIR}/assets/meshes)
+  add_test(NAME assets_are_watertight
+           COMMAND avalon-make-assets --verify ${PROJECT_SOURCE_DIR}/assets/meshes)
+  add_test(NAME asset_checks_reject_broken_meshes COMMAND avalon-make-assets --self-test)
+endif()
