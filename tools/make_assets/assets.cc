@@ -66,6 +66,7 @@ std::vector<GeneratedFile> GenerateAssets() {
   std::string failures;
   for (const MeshSpec& spec : kMeshes) {
     TriangleMesh mesh = spec.build(spec.detail);
+    RemoveUnusedVertices(mesh);
     RoundToFileResolution(mesh);
     std::vector<std::string> problems = CheckClosedMesh(mesh);
     if (mesh.triangles.size() > spec.max_triangles) {

@@ -188,6 +188,11 @@ int SelfTest() {
     m.vertices[3] = m.vertices[0] + Eigen::Vector3d(0, 0, 1e-5);
     cases.push_back({"coincident vertices", m, "coincide"});
   }
+  {
+    TriangleMesh m = tetrahedron();
+    m.AddVertex({5, 5, 5});
+    cases.push_back({"stray vertex", m, "used by no triangle"});
+  }
   int failures = 0;
   for (const Case& c : cases) {
     const std::vector<std::string> problems = CheckClosedMesh(c.mesh);

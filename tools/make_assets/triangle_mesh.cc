@@ -8,6 +8,7 @@
 #include <sstream>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
 namespace avalon {
 namespace {
@@ -77,6 +78,23 @@ void OrientOutward(TriangleMesh& mesh, std::size_t first_triangle) {
   if (SignedVolume(mesh, first_triangle) < 0.0) mesh.FlipFrom(first_triangle);
 }
 
+void RemoveUnusedVertices(TriangleMesh& mesh) {
+  std::vector<int> new_index(mesh.vertices.size(), -1);
+  for (const auto& t : mesh.triangles) {
+    for (int k : t) new_index[k] = 0;
+  }
+  std::vector<Eigen::Vector3d> kept;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (new_index[i] < 0) continue;
+    new_index[i] = static_cast<int>(kept.size());
+    kept.push_back(mesh.vertices[i]);
+  }
+  for (auto& t : mesh.triangles) {
+    for (int& k : t) k = new_index[k];
+  }
+  mesh.vertices = std::move(kept);
+}
+
 void RoundToFileResolution(TriangleMesh& mesh) {
   for (auto& v : mesh.vertices) {
     for (int k = 0; k < 3; ++k) {
@@ -108,6 +126,16 @@ std::vector<std::string> CheckClosedMesh(const TriangleMesh& mesh) {
     }
   }
   if (!problems.empty()) return problems;
+  std::vector<bool> used(n, false);
+  for (const auto& t : mesh.triangles) {
+    for (int k : t) used[k] = true;
+  }
+  const int unused = static_cast<int>(std::count(used.begin(), used.end(), false));
+  if (unused > 0) {
+    const int first = static_cast<int>(std::find(used.begin(), used.end(), false) - used.begin());
+    problems.push_back(std::to_string(unused) + " vertices are used by no triangle (the first is " +
+                       std::to_string(first) + ")");
+  }
 
   // Near-coincident vertices: hash into cells of the minimum spacing, compare with neighbours.
   std::map<std::tuple<long long, long long, long long>, std::vector<int>> cells;

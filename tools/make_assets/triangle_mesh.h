@@ -35,16 +35,20 @@ double SignedVolume(const TriangleMesh& mesh, std::size_t first_triangle = 0);
 /// component built in either sense ends up facing outward.
 void OrientOutward(TriangleMesh& mesh, std::size_t first_triangle);
 
+/// Drops the vertices no triangle uses (e.g. inside a tunnel opening) and renumbers the rest,
+/// keeping their order.
+void RemoveUnusedVertices(TriangleMesh& mesh);
+
 /// Rounds every coordinate to the micrometre the OFF file keeps, so that the checks see exactly
 /// what is written (and -0 becomes 0).
 void RoundToFileResolution(TriangleMesh& mesh);
 
 /// The checks every closed asset mesh must pass. Returns one line per problem, empty if none:
-/// finite coordinates; indices in range; no two vertices closer than 0.1 mm (a loader that merges
-/// duplicates would otherwise change the topology); no degenerate triangle (height onto its longest
-/// edge below 10 um); every directed edge used exactly once and its reverse exactly once (closed,
-/// consistently oriented, manifold at edges); each connected component encloses a positive volume
-/// (outward winding).
+/// finite coordinates; indices in range; every vertex used by a triangle; no two vertices closer
+/// than 0.1 mm (a loader that merges duplicates would otherwise change the topology); no degenerate
+/// triangle (height onto its longest edge below 10 um); every directed edge used exactly once and
+/// its reverse exactly once (closed, consistently oriented, manifold at edges); each connected
+/// component encloses a positive volume (outward winding).
 std::vector<std::string> CheckClosedMesh(const TriangleMesh& mesh);
 
 /// Axis-aligned bounds of the vertices [m].
