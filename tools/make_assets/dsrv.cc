@@ -271,7 +271,9 @@ std::string DsrvFeatures() {
          (tunnel.vertical ? Vec(0.0, 0.0, 1.0) + "  # vertical (up)"
                           : Vec(0.0, 1.0, 0.0) + "  # transverse (to port)") +
          "\n";
-    t += "tunnel_length_x = " + Num(2.0 * kTunnelHalfLength) + "  # fore-and-aft width [m]\n\n";
+    t += "tunnel_length_x = " + Num(2.0 * kTunnelHalfLength) + "  # fore-and-aft width [m]\n";
+    t += "tunnel_half_angle_deg = " + Num(kTunnelHalfAngle) +
+         "  # opening spans +-this around the hull [deg]\n\n";
   }
   const double xs[] = {kSphereSpacing, 0.0, -kSphereSpacing};
   const char* spheres[] = {"forward", "centre", "aft"};

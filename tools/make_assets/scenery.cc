@@ -1,5 +1,6 @@
 // The scenery of the thesis's simulation window: the seabed ("seabottom.off"), the reference
 // water tower ("reference.off") and the underwater light ("underwater_light.off").
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -136,7 +137,17 @@ std::string SceneryFeatures() {
   t += "size = " + Num(kSeabedSize) + "  # square side [m]\n";
   t += "cells = " + std::to_string(kSeabedCells) + "  # per side\n";
   t += "cell_size = " + Num(cell) + "  # [m]\n";
-  t += "relief_amplitude = " + Num(3.75) + "  # |z| of the top surface never exceeds this [m]\n";
+  double low = 0.0, high = 0.0;
+  for (int j = 0; j <= kSeabedCells; ++j) {
+    for (int i = 0; i <= kSeabedCells; ++i) {
+      const double z = Relief(-0.5 * kSeabedSize + cell * i, -0.5 * kSeabedSize + cell * j);
+      low = std::min(low, z);
+      high = std::max(high, z);
+    }
+  }
+  t += "relief_bound = " + Num(3.75) + "  # |z| of the top surface can never exceed this [m]\n";
+  t += "relief_min = " + Num(low) + "  # lowest top-surface vertex [m]\n";
+  t += "relief_max = " + Num(high) + "  # highest top-surface vertex [m]\n";
   t += "bottom_z = " + Num(kSeabedBottomZ) + "  # flat underside of the block [m]\n";
   t += "seed = " + std::to_string(kSeabedSeed) + "\n\n";
   t += "# Reference water tower (tower.off): body of revolution about z, base at z = 0.\n";
