@@ -1,1 +1,5 @@
 # Tests of the actuators subsystem (avalon_add_test(...)).
+avalon_add_test(avalon_actuators_tests SOURCES
+  ballast_trim_test.cc
+  control_surface_test.cc
+  thruster_test.cc)

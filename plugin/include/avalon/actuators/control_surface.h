@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "avalon/actuators/servo.h"
+#include "avalon/coefficients.h"
 #include "avalon/effector.h"
 #include "avalon/types.h"
 
