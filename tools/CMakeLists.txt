@@ -8,7 +8,7 @@ add_executable(avalon-make-assets
   make_assets/submarine.cc
   make_assets/scenery.cc
   make_assets/shapes.cc
-  make_assets/triangle_mesh.cc)
+  make_assets/asset_mesh.cc)
 target_link_libraries(avalon-make-assets PRIVATE Eigen3::Eigen)
 avalon_set_warnings(avalon-make-assets)
 

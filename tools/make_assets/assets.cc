@@ -16,15 +16,15 @@ constexpr Detail kSubmarineRender{64, 2.0, 18};
 
 struct MeshSpec {
   const char* name;
-  TriangleMesh (*build)(const Detail&);
+  AssetMesh (*build)(const Detail&);
   Detail detail;
   std::size_t max_triangles;
   Bounds (*expected_bounds)();  // Null: no expectation.
 };
 
-TriangleMesh Seabed(const Detail&) { return BuildSeabed(); }
-TriangleMesh Tower(const Detail&) { return BuildTower(); }
-TriangleMesh Light(const Detail&) { return BuildLight(); }
+AssetMesh Seabed(const Detail&) { return BuildSeabed(); }
+AssetMesh Tower(const Detail&) { return BuildTower(); }
+AssetMesh Light(const Detail&) { return BuildLight(); }
 
 const MeshSpec kMeshes[] = {
     {"dsrv_hull.off", BuildDsrv, kDsrvPhysics, 2000, DsrvBounds},
@@ -65,7 +65,7 @@ std::vector<GeneratedFile> GenerateAssets() {
   std::vector<GeneratedFile> files;
   std::string failures;
   for (const MeshSpec& spec : kMeshes) {
-    TriangleMesh mesh = spec.build(spec.detail);
+    AssetMesh mesh = spec.build(spec.detail);
     RemoveUnusedVertices(mesh);
     RoundToFileResolution(mesh);
     std::vector<std::string> problems = CheckClosedMesh(mesh);

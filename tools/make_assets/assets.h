@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "triangle_mesh.h"
+#include "asset_mesh.h"
 
 namespace avalon {
 
@@ -18,11 +18,11 @@ struct Detail {
   int arc_steps = 6;         ///< Steps over a quarter circle (bow ellipse, sail nose).
 };
 
-TriangleMesh BuildDsrv(const Detail& detail);
-TriangleMesh BuildSubmarine(const Detail& detail);
-TriangleMesh BuildSeabed();
-TriangleMesh BuildTower();
-TriangleMesh BuildLight();
+AssetMesh BuildDsrv(const Detail& detail);
+AssetMesh BuildSubmarine(const Detail& detail);
+AssetMesh BuildSeabed();
+AssetMesh BuildTower();
+AssetMesh BuildLight();
 
 /// The bounds the DSRV and submarine meshes must have (features.toml states them too) [m].
 Bounds DsrvBounds();

@@ -100,7 +100,7 @@ std::vector<double> HullStations(const Detail& detail) {
 
 // Adds the hull of revolution with the four tunnels: the tunnel quads are left out of the hull
 // grid and each hole is joined to its mirror image on the far side by straight walls.
-void AddHull(TriangleMesh& mesh, const Detail& detail) {
+void AddHull(AssetMesh& mesh, const Detail& detail) {
   const std::size_t first_triangle = mesh.triangles.size();
   const int n_seg = detail.segments;
   const int half_width = static_cast<int>(std::lround(kTunnelHalfAngle / 360.0 * n_seg));
@@ -183,7 +183,7 @@ void AddHull(TriangleMesh& mesh, const Detail& detail) {
 
 // The skirt ring: its rim is flat at kSkirtRimZ, its top follows the hull's polygonal bottom, so
 // that it touches the hull without overlapping it.
-void AddSkirt(TriangleMesh& mesh, const Detail& detail) {
+void AddSkirt(AssetMesh& mesh, const Detail& detail) {
   const std::vector<ProfilePoint> section = {{kSkirtRimZ, kSkirtInnerRadius},
                                              {kSkirtRimZ, kSkirtOuterRadius},
                                              {-0.8, kSkirtOuterRadius},
@@ -199,7 +199,7 @@ void AddSkirt(TriangleMesh& mesh, const Detail& detail) {
 }
 
 // The shroud: a duct of cambered section around the propeller.
-void AddShroud(TriangleMesh& mesh, const Detail& detail) {
+void AddShroud(AssetMesh& mesh, const Detail& detail) {
   const double lead = kShroudLeadingX, trail = kShroudTrailingX;
   const double chord = lead - trail;
   const std::vector<ProfilePoint> section = {
@@ -216,8 +216,8 @@ void AddShroud(TriangleMesh& mesh, const Detail& detail) {
 
 }  // namespace
 
-TriangleMesh BuildDsrv(const Detail& detail) {
-  TriangleMesh mesh;
+AssetMesh BuildDsrv(const Detail& detail) {
+  AssetMesh mesh;
   AddHull(mesh, detail);
   AddSkirt(mesh, detail);
   AddShroud(mesh, detail);

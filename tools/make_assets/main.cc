@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "asset_mesh.h"
 #include "assets.h"
-#include "triangle_mesh.h"
 
 namespace avalon {
 namespace {
@@ -115,7 +115,7 @@ int Verify(const std::filesystem::path& dir) {
   int bad = 0;
   for (const auto& path : paths) {
     std::string text, error;
-    TriangleMesh mesh;
+    AssetMesh mesh;
     if (!ReadFile(path, &text)) {
       std::fprintf(stderr, "%s: cannot read\n", path.c_str());
       ++bad;
@@ -139,7 +139,7 @@ int Verify(const std::filesystem::path& dir) {
 // The checks must be able to fail: each broken mesh must draw the expected complaint.
 int SelfTest() {
   auto tetrahedron = [] {
-    TriangleMesh m;
+    AssetMesh m;
     m.AddVertex({0, 0, 0});
     m.AddVertex({1, 0, 0});
     m.AddVertex({0, 1, 0});
@@ -152,44 +152,44 @@ int SelfTest() {
   };
   struct Case {
     const char* name;
-    TriangleMesh mesh;
+    AssetMesh mesh;
     const char* expected;  // Substring of a problem; empty: no problem expected.
   };
   std::vector<Case> cases;
   cases.push_back({"closed tetrahedron", tetrahedron(), ""});
   {
-    TriangleMesh m = tetrahedron();
+    AssetMesh m = tetrahedron();
     m.triangles.pop_back();
     cases.push_back({"open tetrahedron", m, "open"});
   }
   {
-    TriangleMesh m = tetrahedron();
+    AssetMesh m = tetrahedron();
     std::swap(m.triangles[1][1], m.triangles[1][2]);
     cases.push_back({"one face flipped", m, "same direction"});
   }
   {
-    TriangleMesh m = tetrahedron();
+    AssetMesh m = tetrahedron();
     m.FlipFrom(0);
     cases.push_back({"inside-out tetrahedron", m, "inside-out"});
   }
   {
-    TriangleMesh m = tetrahedron();
+    AssetMesh m = tetrahedron();
     m.vertices[3].z() = std::numeric_limits<double>::quiet_NaN();
     cases.push_back({"NaN vertex", m, "not finite"});
   }
-  cases.push_back({"empty mesh", TriangleMesh(), "empty"});
+  cases.push_back({"empty mesh", AssetMesh(), "empty"});
   {
-    TriangleMesh m = tetrahedron();
+    AssetMesh m = tetrahedron();
     m.vertices[3] = Eigen::Vector3d(0.5, 0.5, 0.0);  // Flat: every face degenerate or tiny.
     cases.push_back({"flattened tetrahedron", m, "degenerate"});
   }
   {
-    TriangleMesh m = tetrahedron();
+    AssetMesh m = tetrahedron();
     m.vertices[3] = m.vertices[0] + Eigen::Vector3d(0, 0, 1e-5);
     cases.push_back({"coincident vertices", m, "coincide"});
   }
   {
-    TriangleMesh m = tetrahedron();
+    AssetMesh m = tetrahedron();
     m.AddVertex({5, 5, 5});
     cases.push_back({"stray vertex", m, "used by no triangle"});
   }
@@ -219,7 +219,7 @@ int SelfTest() {
       {"index out of range", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "out of range"},
   };
   for (const TextCase& c : text_cases) {
-    TriangleMesh m;
+    AssetMesh m;
     std::string error;
     const bool parsed = ParseOffText(c.text, &m, &error);
     const bool ok = !parsed && error.find(c.expected) != std::string::npos &&

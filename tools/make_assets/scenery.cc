@@ -71,8 +71,8 @@ double Relief(double x, double y) {
 
 }  // namespace
 
-TriangleMesh BuildSeabed() {
-  TriangleMesh mesh;
+AssetMesh BuildSeabed() {
+  AssetMesh mesh;
   const int n = kSeabedCells;
   const double cell = kSeabedSize / n, half = 0.5 * kSeabedSize;
   // Top grid first, row-major with x fastest: vertex (i, j) is index j * (n + 1) + i, so a
@@ -111,15 +111,15 @@ TriangleMesh BuildSeabed() {
   return mesh;
 }
 
-TriangleMesh BuildTower() {
-  TriangleMesh mesh;
+AssetMesh BuildTower() {
+  AssetMesh mesh;
   AddSolidOfRevolution(mesh, kTowerProfile, 32, FrameAlongZ());
   OrientOutward(mesh, 0);
   return mesh;
 }
 
-TriangleMesh BuildLight() {
-  TriangleMesh mesh;
+AssetMesh BuildLight() {
+  AssetMesh mesh;
   AddSolidOfRevolution(mesh, kLightProfile, 24, FrameAlongZ());
   OrientOutward(mesh, 0);
   return mesh;

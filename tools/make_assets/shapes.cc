@@ -32,7 +32,7 @@ RevolutionFrame FrameAlongZ(const Eigen::Vector3d& origin) {
   return frame;
 }
 
-RevolvedGrid AddSolidOfRevolution(TriangleMesh& mesh, const std::vector<ProfilePoint>& profile,
+RevolvedGrid AddSolidOfRevolution(AssetMesh& mesh, const std::vector<ProfilePoint>& profile,
                                   int segments, const RevolutionFrame& frame,
                                   const std::function<bool(int, int)>& skip) {
   RevolvedGrid grid;
@@ -68,8 +68,8 @@ RevolvedGrid AddSolidOfRevolution(TriangleMesh& mesh, const std::vector<ProfileP
   return grid;
 }
 
-RevolvedGrid AddRing(TriangleMesh& mesh, const std::vector<ProfilePoint>& closed_profile,
-                     int segments, const RevolutionFrame& frame) {
+RevolvedGrid AddRing(AssetMesh& mesh, const std::vector<ProfilePoint>& closed_profile, int segments,
+                     const RevolutionFrame& frame) {
   const std::size_t first_triangle = mesh.triangles.size();
   RevolvedGrid grid;
   grid.segments = segments;
@@ -93,7 +93,7 @@ RevolvedGrid AddRing(TriangleMesh& mesh, const std::vector<ProfilePoint>& closed
   return grid;
 }
 
-void AddLoft(TriangleMesh& mesh, const std::vector<std::vector<Eigen::Vector3d>>& sections) {
+void AddLoft(AssetMesh& mesh, const std::vector<std::vector<Eigen::Vector3d>>& sections) {
   const std::size_t first_triangle = mesh.triangles.size();
   const int count = static_cast<int>(sections.front().size());
   std::vector<std::vector<int>> index(sections.size());

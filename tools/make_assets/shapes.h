@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "triangle_mesh.h"
+#include "asset_mesh.h"
 
 namespace avalon {
 
@@ -44,19 +44,19 @@ struct RevolvedGrid {
 /// between). skip(i, j) leaves out the quad between profile points i, i + 1 and angles j, j + 1
 /// (for tunnel holes, closed afterwards by the caller). The winding is made outward only by
 /// OrientOutward once the component is closed.
-RevolvedGrid AddSolidOfRevolution(TriangleMesh& mesh, const std::vector<ProfilePoint>& profile,
+RevolvedGrid AddSolidOfRevolution(AssetMesh& mesh, const std::vector<ProfilePoint>& profile,
                                   int segments, const RevolutionFrame& frame,
                                   const std::function<bool(int, int)>& skip = {});
 
 /// Adds a ring (torus topology): the closed profile polygon (all r > 0, listed without repeating
 /// the first point) swept around the axis. Oriented outward.
-RevolvedGrid AddRing(TriangleMesh& mesh, const std::vector<ProfilePoint>& closed_profile,
-                     int segments, const RevolutionFrame& frame);
+RevolvedGrid AddRing(AssetMesh& mesh, const std::vector<ProfilePoint>& closed_profile, int segments,
+                     const RevolutionFrame& frame);
 
 /// Adds a solid lofted through closed sections (each a polygon with the same vertex count, star-
 /// shaped about its centroid), capped at both ends by fans from the section centroid. Oriented
 /// outward.
-void AddLoft(TriangleMesh& mesh, const std::vector<std::vector<Eigen::Vector3d>>& sections);
+void AddLoft(AssetMesh& mesh, const std::vector<std::vector<Eigen::Vector3d>>& sections);
 
 /// Height z [m] of the lower (upper = false) or upper boundary of the regular polygon with
 /// `segments` vertices at radius `radius` and angles 2 pi j / segments measured from +y toward +z

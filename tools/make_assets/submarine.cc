@@ -58,7 +58,7 @@ double HullRadius(double x) {
   return kSternEndRadius + (kRadius - kSternEndRadius) * (1.0 - s * s);
 }
 
-void AddHull(TriangleMesh& mesh, const Detail& detail) {
+void AddHull(AssetMesh& mesh, const Detail& detail) {
   const std::size_t first_triangle = mesh.triangles.size();
   std::vector<double> keys = {kSternEnd, kMidbodyAft, kMidbodyForward};
   for (int k = 1; k < detail.arc_steps; ++k) {
@@ -74,7 +74,7 @@ void AddHull(TriangleMesh& mesh, const Detail& detail) {
 
 // The sail: a stadium section lofted from the hull's polygonal top (so it sits on the hull
 // without overlapping) to its flat top.
-void AddSail(TriangleMesh& mesh, const Detail& detail) {
+void AddSail(AssetMesh& mesh, const Detail& detail) {
   const double r = kSailHalfWidth;
   const double front = kSailLeadingX - r, back = kSailTrailingX + r;
   std::vector<Eigen::Vector2d> plan;
@@ -102,7 +102,7 @@ void AddSail(TriangleMesh& mesh, const Detail& detail) {
 
 // A plane of hexagonal section: chord from leading_x to trailing_x, half thickness h, lofted
 // along `span_axis` (1 = y, 2 = z) from `root` to `tip` at the given offset on the third axis.
-void AddPlane(TriangleMesh& mesh, double leading_x, double trailing_x, double h, int span_axis,
+void AddPlane(AssetMesh& mesh, double leading_x, double trailing_x, double h, int span_axis,
               double root, double tip, double offset) {
   const double c = leading_x - trailing_x;
   const double xs[6] = {leading_x,  leading_x - 0.2 * c,  trailing_x + 0.2 * c,
@@ -122,7 +122,7 @@ void AddPlane(TriangleMesh& mesh, double leading_x, double trailing_x, double h,
 }
 
 // A hatch seat: flat top at kSeatTopZ, bottom following the hull's polygonal top.
-void AddSeat(TriangleMesh& mesh, const Detail& detail, double x) {
+void AddSeat(AssetMesh& mesh, const Detail& detail, double x) {
   const std::vector<ProfilePoint> section = {{kRadius - 0.3, kSeatInnerRadius},
                                              {kRadius - 0.3, kSeatOuterRadius},
                                              {kSeatTopZ, kSeatOuterRadius},
@@ -139,8 +139,8 @@ void AddSeat(TriangleMesh& mesh, const Detail& detail, double x) {
 
 }  // namespace
 
-TriangleMesh BuildSubmarine(const Detail& detail) {
-  TriangleMesh mesh;
+AssetMesh BuildSubmarine(const Detail& detail) {
+  AssetMesh mesh;
   AddHull(mesh, detail);
   AddSail(mesh, detail);
   for (double side : {1.0, -1.0}) {

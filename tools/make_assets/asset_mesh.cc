@@ -1,4 +1,4 @@
-#include "triangle_mesh.h"
+#include "asset_mesh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,31 +40,31 @@ std::string FormatPoint(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-int TriangleMesh::AddVertex(const Eigen::Vector3d& p) {
+int AssetMesh::AddVertex(const Eigen::Vector3d& p) {
   vertices.push_back(p);
   return static_cast<int>(vertices.size()) - 1;
 }
 
-void TriangleMesh::AddTriangle(int a, int b, int c) { triangles.push_back({a, b, c}); }
+void AssetMesh::AddTriangle(int a, int b, int c) { triangles.push_back({a, b, c}); }
 
-void TriangleMesh::AddQuad(int a, int b, int c, int d) {
+void AssetMesh::AddQuad(int a, int b, int c, int d) {
   AddTriangle(a, b, c);
   AddTriangle(a, c, d);
 }
 
-void TriangleMesh::Append(const TriangleMesh& other) {
+void AssetMesh::Append(const AssetMesh& other) {
   const int offset = static_cast<int>(vertices.size());
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
   for (const auto& t : other.triangles) AddTriangle(t[0] + offset, t[1] + offset, t[2] + offset);
 }
 
-void TriangleMesh::FlipFrom(std::size_t first_triangle) {
+void AssetMesh::FlipFrom(std::size_t first_triangle) {
   for (std::size_t i = first_triangle; i < triangles.size(); ++i) {
     std::swap(triangles[i][1], triangles[i][2]);
   }
 }
 
-double SignedVolume(const TriangleMesh& mesh, std::size_t first_triangle) {
+double SignedVolume(const AssetMesh& mesh, std::size_t first_triangle) {
   // Sum of the signed tetrahedra (origin, a, b, c): V = 1/6 sum a . (b x c).
   double six_volume = 0.0;
   for (std::size_t i = first_triangle; i < mesh.triangles.size(); ++i) {
@@ -74,11 +74,11 @@ double SignedVolume(const TriangleMesh& mesh, std::size_t first_triangle) {
   return six_volume / 6.0;
 }
 
-void OrientOutward(TriangleMesh& mesh, std::size_t first_triangle) {
+void OrientOutward(AssetMesh& mesh, std::size_t first_triangle) {
   if (SignedVolume(mesh, first_triangle) < 0.0) mesh.FlipFrom(first_triangle);
 }
 
-void RemoveUnusedVertices(TriangleMesh& mesh) {
+void RemoveUnusedVertices(AssetMesh& mesh) {
   std::vector<int> new_index(mesh.vertices.size(), -1);
   for (const auto& t : mesh.triangles) {
     for (int k : t) new_index[k] = 0;
@@ -95,7 +95,7 @@ void RemoveUnusedVertices(TriangleMesh& mesh) {
   mesh.vertices = std::move(kept);
 }
 
-void RoundToFileResolution(TriangleMesh& mesh) {
+void RoundToFileResolution(AssetMesh& mesh) {
   for (auto& v : mesh.vertices) {
     for (int k = 0; k < 3; ++k) {
       double r = std::round(v[k] / kFileResolution) * kFileResolution;
@@ -105,7 +105,7 @@ void RoundToFileResolution(TriangleMesh& mesh) {
   }
 }
 
-std::vector<std::string> CheckClosedMesh(const TriangleMesh& mesh) {
+std::vector<std::string> CheckClosedMesh(const AssetMesh& mesh) {
   std::vector<std::string> problems;
   const int n = static_cast<int>(mesh.vertices.size());
   if (n == 0 || mesh.triangles.empty()) {
@@ -231,7 +231,7 @@ std::vector<std::string> CheckClosedMesh(const TriangleMesh& mesh) {
   return problems;
 }
 
-Bounds ComputeBounds(const TriangleMesh& mesh) {
+Bounds ComputeBounds(const AssetMesh& mesh) {
   Bounds b;
   if (mesh.vertices.empty()) return b;
   b.min = b.max = mesh.vertices.front();
@@ -242,7 +242,7 @@ Bounds ComputeBounds(const TriangleMesh& mesh) {
   return b;
 }
 
-std::string ToOffText(const TriangleMesh& mesh) {
+std::string ToOffText(const AssetMesh& mesh) {
   std::string text = "OFF\n" + std::to_string(mesh.vertices.size()) + " " +
                      std::to_string(mesh.triangles.size()) + " 0\n";
   text.reserve(text.size() + mesh.vertices.size() * 40 + mesh.triangles.size() * 24);
@@ -258,8 +258,8 @@ std::string ToOffText(const TriangleMesh& mesh) {
   return text;
 }
 
-bool ParseOffText(const std::string& text, TriangleMesh* mesh, std::string* error) {
-  *mesh = TriangleMesh();
+bool ParseOffText(const std::string& text, AssetMesh* mesh, std::string* error) {
+  *mesh = AssetMesh();
   std::istringstream in(text);
   std::string line;
   int line_number = 0;

@@ -1,6 +1,7 @@
-// Triangle meshes for the asset generator: building, the closed-mesh check, and OFF text.
-#ifndef AVALON_TOOLS_MAKE_ASSETS_TRIANGLE_MESH_H_
-#define AVALON_TOOLS_MAKE_ASSETS_TRIANGLE_MESH_H_
+// Triangle meshes for the asset generator (its own type, apart from the library's TriangleMesh):
+// building, the closed-mesh check, and OFF text.
+#ifndef AVALON_TOOLS_MAKE_ASSETS_ASSET_MESH_H_
+#define AVALON_TOOLS_MAKE_ASSETS_ASSET_MESH_H_
 
 #include <array>
 #include <string>
@@ -13,7 +14,7 @@ namespace avalon {
 
 /// An indexed triangle mesh in metres, counter-clockwise (outward) winding seen from outside.
 /// It may hold several closed components (e.g. hull, skirt ring, shroud).
-struct TriangleMesh {
+struct AssetMesh {
   std::vector<Eigen::Vector3d> vertices;      ///< Positions [m], in the mesh frame.
   std::vector<std::array<int, 3>> triangles;  ///< Vertex indices, counter-clockwise from outside.
 
@@ -22,26 +23,26 @@ struct TriangleMesh {
   /// Adds the quad a-b-c-d (counter-clockwise) as the two triangles a-b-c and a-c-d.
   void AddQuad(int a, int b, int c, int d);
   /// Appends another mesh as further components.
-  void Append(const TriangleMesh& other);
+  void Append(const AssetMesh& other);
   /// Reverses the winding of the triangles from index first_triangle on.
   void FlipFrom(std::size_t first_triangle);
 };
 
 /// Signed volume [m^3] enclosed by the triangles from first_triangle on (divergence theorem);
 /// positive for outward winding.
-double SignedVolume(const TriangleMesh& mesh, std::size_t first_triangle = 0);
+double SignedVolume(const AssetMesh& mesh, std::size_t first_triangle = 0);
 
 /// Flips the triangles from first_triangle on if they enclose a negative volume, so that a closed
 /// component built in either sense ends up facing outward.
-void OrientOutward(TriangleMesh& mesh, std::size_t first_triangle);
+void OrientOutward(AssetMesh& mesh, std::size_t first_triangle);
 
 /// Drops the vertices no triangle uses (e.g. inside a tunnel opening) and renumbers the rest,
 /// keeping their order.
-void RemoveUnusedVertices(TriangleMesh& mesh);
+void RemoveUnusedVertices(AssetMesh& mesh);
 
 /// Rounds every coordinate to the micrometre the OFF file keeps, so that the checks see exactly
 /// what is written (and -0 becomes 0).
-void RoundToFileResolution(TriangleMesh& mesh);
+void RoundToFileResolution(AssetMesh& mesh);
 
 /// The checks every closed asset mesh must pass. Returns one line per problem, empty if none:
 /// finite coordinates; indices in range; every vertex used by a triangle; no two vertices closer
@@ -49,22 +50,22 @@ void RoundToFileResolution(TriangleMesh& mesh);
 /// triangle (height onto its longest edge below 10 um); every directed edge used exactly once and
 /// its reverse exactly once (closed, consistently oriented, manifold at edges); each connected
 /// component encloses a positive volume (outward winding).
-std::vector<std::string> CheckClosedMesh(const TriangleMesh& mesh);
+std::vector<std::string> CheckClosedMesh(const AssetMesh& mesh);
 
 /// Axis-aligned bounds of the vertices [m].
 struct Bounds {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
 };
-Bounds ComputeBounds(const TriangleMesh& mesh);
+Bounds ComputeBounds(const AssetMesh& mesh);
 
 /// The mesh as ASCII OFF text: "OFF", counts, one vertex per line (6 decimals), "3 a b c" faces.
-std::string ToOffText(const TriangleMesh& mesh);
+std::string ToOffText(const AssetMesh& mesh);
 
 /// Parses ASCII OFF text (triangles, or convex polygons fanned into triangles). On malformed text
 /// returns false and sets *error to a message naming the line and what is wrong.
-bool ParseOffText(const std::string& text, TriangleMesh* mesh, std::string* error);
+bool ParseOffText(const std::string& text, AssetMesh* mesh, std::string* error);
 
 }  // namespace avalon
 
-#endif  // AVALON_TOOLS_MAKE_ASSETS_TRIANGLE_MESH_H_
+#endif  // AVALON_TOOLS_MAKE_ASSETS_ASSET_MESH_H_
