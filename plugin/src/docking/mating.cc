@@ -1,0 +1,418 @@
+#include "avalon/docking/mating.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace avalon {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+// Samples around the rim for the mean gap: even, so the integral of (1 + cos φ) is exact.
+constexpr int kRimSamples = 32;
+
+void Require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("MatingSettings: ") + what);
+}
+
+}  // namespace
+
+std::string_view MatingPhaseName(MatingPhase phase) {
+  switch (phase) {
+    case MatingPhase::kFree: return "FREE";
+    case MatingPhase::kContact: return "CONTACT";
+    case MatingPhase::kSeated: return "SEATED";
+    case MatingPhase::kDewatering: return "DEWATERING";
+    case MatingPhase::kSealed: return "SEALED";
+    case MatingPhase::kTransfer: return "TRANSFER";
+    case MatingPhase::kFlooding: return "FLOODING";
+    case MatingPhase::kReleased: return "RELEASED";
+  }
+  return "?";
+}
+
+double MeanRimGap(double rim_radius, double tilt, double compliance, double imposed,
+                  double residual) {
+  // Midpoint rule around the rim; the local gap is R sin(tilt) (1 + cos φ) less the gasket.
+  const double lift = rim_radius * std::sin(std::abs(tilt));
+  double sum = 0;
+  for (int i = 0; i < kRimSamples; ++i) {
+    const double phi = 2.0 * M_PI * (i + 0.5) / kRimSamples;
+    sum += std::max(0.0, lift * (1.0 + std::cos(phi)) - compliance);
+  }
+  return sum / kRimSamples + imposed + residual;
+}
+
+double OrificeFlow(double discharge_coefficient, double area, double pressure_difference,
+                   double density) {
+  if (pressure_difference <= 0) return 0;
+  return discharge_coefficient * area * std::sqrt(2.0 * pressure_difference / density);
+}
+
+MatingMonitor::MatingMonitor(const MatingSettings& settings) : settings_(settings) {
+  const SkirtSettings& s = settings.skirt;
+  Require(s.rim_radius > 0, "skirt.rim_radius must be > 0");
+  Require(s.volume > 0, "skirt.volume must be > 0");
+  Require(s.pump_rate > 0, "skirt.pump_rate must be > 0");
+  Require(s.pump_time_constant > 0, "skirt.pump_time_constant must be > 0");
+  Require(s.discharge_coefficient > 0 && s.discharge_coefficient <= 1,
+          "skirt.discharge_coefficient must be in (0, 1]");
+  Require(s.gasket_compliance >= 0, "skirt.gasket_compliance must be >= 0");
+  Require(s.residual_gap >= 0, "skirt.residual_gap must be >= 0");
+  Require(s.flood_valve_area > 0, "skirt.flood_valve_area must be > 0");
+  Require(settings.tilt_tolerance > 0, "tilt_tolerance must be > 0");
+  Require(settings.offset_tolerance > 0, "offset_tolerance must be > 0");
+  Require(settings.seat_hold_time >= 0, "seat_hold_time must be >= 0");
+  Require(settings.contact_loss_time >= 0, "contact_loss_time must be >= 0");
+  Require(settings.hard_landing_speed > 0, "hard_landing_speed must be > 0");
+  Require(settings.seat_timeout > 0, "seat_timeout must be > 0");
+  Require(settings.dewater_stall_time > 0, "dewater_stall_time must be > 0");
+  Require(settings.imposed_gap >= 0, "imposed_gap must be >= 0");
+  Require(settings.seal_loss_fraction > 0 && settings.seal_loss_fraction <= 1,
+          "seal_loss_fraction must be in (0, 1]");
+  Require(settings.hatch_time >= 0, "hatch_time must be >= 0");
+  Require(settings.rescuees >= 0, "rescuees must be >= 0");
+  Require(settings.rescuee_mass >= 0, "rescuee_mass must be >= 0");
+  Require(settings.transfer_interval > 0, "transfer_interval must be > 0");
+  Require(settings.clear_height > 0, "clear_height must be > 0");
+  skirt_area_ = M_PI * s.rim_radius * s.rim_radius;
+  seal_.water_volume = s.volume;
+  phase_time_.fill(-1.0);
+  phase_time_[int(MatingPhase::kFree)] = 0;
+  events_.reserve(kMaxEvents);
+}
+
+double MatingMonitor::HoldDownForce() const { return seal_.pressure_difference * skirt_area_; }
+
+void MatingMonitor::Log(double time, MatingPhase to, const char* format, va_list args) {
+  if (int(events_.size()) >= kMaxEvents) {
+    ++dropped_events_;
+    return;
+  }
+  MatingEvent event;
+  event.time = time;
+  event.from = phase_;
+  event.to = to;
+  std::vsnprintf(event.reason.data(), event.reason.size(), format, args);
+  events_.push_back(event);  // within the reserved capacity: no allocation
+}
+
+void MatingMonitor::Enter(double time, MatingPhase to, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  Log(time, to, format, args);
+  va_end(args);
+  phase_ = to;
+  phase_entered_ = time;
+  if (phase_time_[int(to)] < 0) phase_time_[int(to)] = time;
+}
+
+void MatingMonitor::Note(double time, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  Log(time, phase_, format, args);
+  va_end(args);
+}
+
+void MatingMonitor::Fail(double time, MatingPhase to, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  if (!failed_) {
+    va_list copy;
+    va_copy(copy, args);
+    std::vsnprintf(failure_.data(), failure_.size(), format, copy);
+    va_end(copy);
+  }
+  failed_ = true;
+  Log(time, to, format, args);
+  va_end(args);
+  phase_ = to;
+  phase_entered_ = time;
+  if (phase_time_[int(to)] < 0) phase_time_[int(to)] = time;
+}
+
+bool MatingMonitor::Aligned() const {
+  return tilt_ <= settings_.tilt_tolerance && offset_ <= settings_.offset_tolerance;
+}
+
+double MatingMonitor::Gap() const {
+  const SkirtSettings& s = settings_.skirt;
+  return MeanRimGap(s.rim_radius, tilt_, s.gasket_compliance, settings_.imposed_gap,
+                    s.residual_gap);
+}
+
+bool MatingMonitor::RequestDewater(double time) {
+  if (phase_ == MatingPhase::kSeated) {
+    dewater_requested_ = true;
+    return true;
+  }
+  Note(time, "dewater refused in %s: the skirt must be SEATED (tilt %.1f deg, offset %.3f m)",
+       MatingPhaseName(phase_).data(), tilt_ * kRadToDeg, offset_);
+  return false;
+}
+
+bool MatingMonitor::RequestTransfer(double time) {
+  if (phase_ == MatingPhase::kSealed) {
+    transfer_requested_ = true;
+    return true;
+  }
+  Note(time, "transfer refused in %s: hatches open only when SEALED",
+       MatingPhaseName(phase_).data());
+  return false;
+}
+
+bool MatingMonitor::RequestFlood(double time) {
+  if (phase_ == MatingPhase::kDewatering || phase_ == MatingPhase::kSealed ||
+      phase_ == MatingPhase::kTransfer) {
+    flood_requested_ = true;
+    return true;
+  }
+  Note(time, "flood refused in %s: the skirt is not dewatered", MatingPhaseName(phase_).data());
+  return false;
+}
+
+void MatingMonitor::StepSeal(double dt, const MatingGeometry& g) {
+  const SkirtSettings& s = settings_.skirt;
+  const double rho = g.water_density;
+  const double sea = std::max(0.0, g.sea_pressure);
+  const double gap = Gap();
+  const double gap_area = 2.0 * M_PI * s.rim_radius * gap;
+  seal_.mean_gap = gap;
+  seal_.leak_rate = 0;
+  seal_.pump_rate = 0;
+  seal_.flood_rate = 0;
+  const bool pumping = phase_ == MatingPhase::kDewatering || phase_ == MatingPhase::kSealed ||
+                       phase_ == MatingPhase::kTransfer;
+  if (pumping) {
+    // The pump lowers the skirt's pressure until the leak matches it: the orifice law solved for
+    // ΔP, ΔP_eq = ρ/2 (Q_pump / (C_d A_gap))², capped by the sea's pressure (the skirt then holds
+    // air at one atmosphere and the pump starts to lower the water level).
+    const double q_max = s.pump_rate;
+    const double ca = s.discharge_coefficient * gap_area;
+    const double dp_eq = ca > 0 ? 0.5 * rho * (q_max / ca) * (q_max / ca) : sea;
+    const double dp_target = std::min(sea, dp_eq);
+    // The pump draws the pressure down with a first-order lag (exact discretisation).
+    const double a = 1.0 - std::exp(-dt / s.pump_time_constant);
+    seal_.pressure_difference += a * (dp_target - seal_.pressure_difference);
+    seal_.leak_rate = OrificeFlow(s.discharge_coefficient, gap_area, seal_.pressure_difference, rho);
+    seal_.pump_rate = seal_.water_volume > 0 || seal_.leak_rate > 0
+                          ? std::min(q_max, seal_.leak_rate + seal_.water_volume / dt)
+                          : 0.0;
+    // The water level falls only once the skirt's pressure is at the cabin's (dp at the sea's).
+    if (seal_.pressure_difference >= 0.999 * sea) {
+      seal_.water_volume += (seal_.leak_rate - seal_.pump_rate) * dt;
+    } else {
+      seal_.pump_rate = std::min(q_max, seal_.leak_rate);
+    }
+    seal_.water_volume = std::clamp(seal_.water_volume, 0.0, s.volume);
+  } else if (phase_ == MatingPhase::kFlooding) {
+    // The flood valve and the leak let water back; ΔP stays until the air pocket is gone.
+    seal_.flood_rate =
+        OrificeFlow(s.discharge_coefficient, s.flood_valve_area, seal_.pressure_difference, rho);
+    seal_.leak_rate = OrificeFlow(s.discharge_coefficient, gap_area, seal_.pressure_difference, rho);
+    seal_.water_volume += (seal_.flood_rate + seal_.leak_rate) * dt;
+    if (seal_.water_volume >= s.volume) {
+      seal_.water_volume = s.volume;
+      seal_.pressure_difference = 0;
+    }
+  } else {
+    seal_.pressure_difference = 0;
+    seal_.water_volume = s.volume;
+  }
+}
+
+void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
+  // Geometry: tilt between the skirt axis and the inward seat normal, offset in the seat plane.
+  const double cos_tilt = std::clamp(-g.rim_axis.dot(g.seat_normal), -1.0, 1.0);
+  tilt_ = std::acos(cos_tilt);
+  const Vector3 d = g.rim_center - g.seat_center;
+  height_ = d.dot(g.seat_normal);
+  offset_ = (d - height_ * g.seat_normal).norm();
+  const bool contact = g.contact_points > 0;
+  peak_impulse_ = std::max(peak_impulse_, g.contact_impulse);
+  if (landed_ && time - landing_time_ <= 1.0) {
+    landing_impulse_ = std::max(landing_impulse_, g.contact_impulse);
+  }
+
+  switch (phase_) {
+    case MatingPhase::kFree:
+      if (contact) {
+        if (!landed_) {
+          landed_ = true;
+          landing_time_ = time;
+          landing_speed_ = approach_speed_;
+          landing_impulse_ = g.contact_impulse;
+          hard_landing_ = approach_speed_ > settings_.hard_landing_speed;
+        }
+        if (approach_speed_ > settings_.hard_landing_speed) {
+          Enter(time, MatingPhase::kContact,
+                "HARD LANDING: rim met the seat at %.3f m/s (limit %.2f m/s), impulse %.1f N*s",
+                approach_speed_, settings_.hard_landing_speed, g.contact_impulse);
+        } else {
+          Enter(time, MatingPhase::kContact, "rim met the seat at %.3f m/s, %d contact points",
+                approach_speed_, g.contact_points);
+        }
+        aligned_since_ = -1;
+        contact_lost_since_ = -1;
+        seat_timeout_reported_ = false;
+      }
+      break;
+    case MatingPhase::kContact:
+    case MatingPhase::kSeated: {
+      if (!contact) {
+        if (contact_lost_since_ < 0) contact_lost_since_ = time;
+        if (time - contact_lost_since_ >= settings_.contact_loss_time) {
+          Enter(time, MatingPhase::kFree, "rim off the seat for %.2f s (rim %.3f m above it)",
+                time - contact_lost_since_, height_);
+          aligned_since_ = -1;
+          break;
+        }
+      } else {
+        contact_lost_since_ = -1;
+      }
+      if (Aligned()) {
+        if (aligned_since_ < 0) aligned_since_ = time;
+      } else {
+        aligned_since_ = -1;
+      }
+      if (phase_ == MatingPhase::kContact) {
+        if (aligned_since_ >= 0 && time - aligned_since_ >= settings_.seat_hold_time) {
+          Enter(time, MatingPhase::kSeated,
+                "aligned for %.1f s: tilt %.2f deg <= %.2f, offset %.3f m <= %.3f",
+                time - aligned_since_, tilt_ * kRadToDeg, settings_.tilt_tolerance * kRadToDeg,
+                offset_, settings_.offset_tolerance);
+        } else if (!seat_timeout_reported_ && time - phase_entered_ >= settings_.seat_timeout) {
+          // Why the skirt cannot be dewatered from here: the gap this seating would leave.
+          seat_timeout_reported_ = true;
+          const double gap = Gap();
+          const double area = 2.0 * M_PI * settings_.skirt.rim_radius * gap;
+          const double q = OrificeFlow(settings_.skirt.discharge_coefficient, area,
+                                       std::max(0.0, g.sea_pressure), g.water_density);
+          failed_ = true;
+          std::snprintf(failure_.data(), failure_.size(),
+                        "cannot dewater: not seated after %.0f s, tilt %.1f deg (limit %.1f), "
+                        "offset %.3f m (limit %.3f); a %.0f mm rim gap would leak %.3g m^3/s "
+                        "against a %.3g m^3/s pump",
+                        time - phase_entered_, tilt_ * kRadToDeg,
+                        settings_.tilt_tolerance * kRadToDeg, offset_, settings_.offset_tolerance,
+                        gap * 1e3, q, settings_.skirt.pump_rate);
+          Note(time, "%s", failure_.data());
+        }
+      } else {
+        if (aligned_since_ < 0) {
+          Enter(time, MatingPhase::kContact, "alignment lost: tilt %.2f deg, offset %.3f m",
+                tilt_ * kRadToDeg, offset_);
+        } else if (settings_.automatic || dewater_requested_) {
+          dewater_requested_ = false;
+          stall_since_ = -1;
+          Enter(time, MatingPhase::kDewatering, "pump started: mean rim gap %.2f mm, sea %.3g Pa",
+                Gap() * 1e3, g.sea_pressure);
+        }
+      }
+      break;
+    }
+    case MatingPhase::kDewatering: {
+      StepSeal(dt, g);
+      const double sea = std::max(0.0, g.sea_pressure);
+      if (flood_requested_) {
+        flood_requested_ = false;
+        Enter(time, MatingPhase::kFlooding, "dewatering aborted by command");
+      } else if (seal_.water_volume <= 0) {
+        Enter(time, MatingPhase::kSealed,
+              "skirt dry after %.1f s: dP %.3g Pa holds %.3g N, leak %.3g m^3/s", time - phase_entered_,
+              seal_.pressure_difference, HoldDownForce(), seal_.leak_rate);
+      } else if (seal_.pressure_difference < 0.99 * sea) {
+        if (stall_since_ < 0) stall_since_ = time;
+        if (time - stall_since_ >= settings_.dewater_stall_time) {
+          Fail(time, MatingPhase::kFlooding,
+               "cannot dewater: the %.1f mm rim gap (tilt %.1f deg, imposed %.1f mm) leaks the "
+               "pump's %.3g m^3/s at dP %.3g Pa; %.3g Pa needed",
+               seal_.mean_gap * 1e3, tilt_ * kRadToDeg, settings_.imposed_gap * 1e3,
+               settings_.skirt.pump_rate, seal_.pressure_difference, sea);
+        }
+      } else {
+        stall_since_ = -1;
+      }
+      break;
+    }
+    case MatingPhase::kSealed:
+    case MatingPhase::kTransfer: {
+      StepSeal(dt, g);
+      if (flood_requested_) {
+        flood_requested_ = false;
+        Enter(time, MatingPhase::kFlooding, "flooding by command: %d rescuees aboard",
+              rescuees_aboard_);
+      } else if (seal_.water_volume >= settings_.seal_loss_fraction * settings_.skirt.volume) {
+        Fail(time, MatingPhase::kFlooding,
+             "seal lost: skirt refilled to %.0f%% (gap %.1f mm, leak %.3g m^3/s)",
+             100.0 * seal_.water_volume / settings_.skirt.volume, seal_.mean_gap * 1e3,
+             seal_.leak_rate);
+      } else if (phase_ == MatingPhase::kSealed) {
+        if (transfer_requested_ ||
+            (settings_.automatic && time - phase_entered_ >= settings_.hatch_time)) {
+          transfer_requested_ = false;
+          next_transfer_ = time + settings_.transfer_interval;
+          Enter(time, MatingPhase::kTransfer, "hatches open, trunk at one atmosphere");
+        }
+      } else {
+        if (rescuees_aboard_ < settings_.rescuees && time >= next_transfer_) {
+          ++rescuees_aboard_;
+          next_transfer_ += settings_.transfer_interval;
+        }
+        if (rescuees_aboard_ >= settings_.rescuees && settings_.automatic) {
+          Enter(time, MatingPhase::kFlooding,
+                "transfer complete: %d rescuees (%.0f kg) aboard, as much ballast passed over",
+                rescuees_aboard_, transferred_mass());
+        }
+      }
+      break;
+    }
+    case MatingPhase::kFlooding:
+      StepSeal(dt, g);
+      if (seal_.pressure_difference <= 0) {
+        Enter(time, MatingPhase::kReleased, "skirt equalised after %.1f s: hold-down released",
+              time - phase_entered_);
+      }
+      break;
+    case MatingPhase::kReleased:
+      StepSeal(dt, g);
+      if (!lifted_clear_ && !contact && height_ >= settings_.clear_height) {
+        lifted_clear_ = true;
+        Note(time, "lifted clear: rim %.2f m above the seat", height_);
+      }
+      break;
+  }
+
+  // Approach speed along the seat normal, kept from substeps without contact for the landing.
+  if (!contact) approach_speed_ = std::max(0.0, -g.rim_velocity.dot(g.seat_normal));
+}
+
+SkirtHoldDown::SkirtHoldDown(const MatingMonitor& monitor, const Vector3& rim_center_S,
+                             const Vector3& rim_axis_S, const Vector3& cabin_S,
+                             const Vector3& ballast_S)
+    : monitor_(monitor),
+      rim_center_S_(rim_center_S),
+      rim_axis_S_(rim_axis_S.normalized()),
+      cabin_S_(cabin_S),
+      ballast_S_(ballast_S) {
+  if (!rim_center_S.allFinite() || !(rim_axis_S.norm() > 0) || !cabin_S.allFinite() ||
+      !ballast_S.allFinite()) {
+    throw std::invalid_argument("SkirtHoldDown: rim, cabin and ballast positions must be finite");
+  }
+}
+
+void SkirtHoldDown::Step(const EffectorContext& ctx, EffectorOutput* out) {
+  (void)ctx;
+  // ΔP·A pushes the DSRV along the rim axis, onto the seat.
+  const double force = monitor_.HoldDownForce();
+  if (force > 0) out->contact_wrench.AddForceAt(force * rim_axis_S_, rim_center_S_);
+  // Rescuees in, the same mass of variable ballast water out (vehicle-data.md §3.1).
+  const double moved = monitor_.transferred_mass();
+  if (moved > 0) {
+    out->point_masses.push_back({moved, cabin_S_});
+    out->point_masses.push_back({-moved, ballast_S_});
+  }
+}
+
+}  // namespace avalon
