@@ -54,9 +54,10 @@ CameraPose ComputeCamera(ViewMode view, const ViewTargets& targets, const OrbitS
     case ViewMode::kTop: {
       // Looking down from above the DSRV, the submarine's bow at the top of the screen.
       camera.target_W = dsrv;
-      camera.eye_W = dsrv + up * std::max(35.0, 1.6 * separation + 20.0);
+      camera.eye_W = dsrv + up * std::max(30.0, 1.2 * separation + 10.0);
       camera.up_W = sub_forward;
-      camera.fov_y = 0.8;
+      camera.fov_y = 1.0;
+      camera.fog_scale = 0.35;
       break;
     }
     case ViewMode::kSide: {
@@ -64,8 +65,9 @@ CameraPose ComputeCamera(ViewMode view, const ViewTargets& targets, const OrbitS
       const Eigen::Vector3d mid = 0.5 * (dsrv + sub);
       const Eigen::Vector3d abeam = up.cross(sub_forward).normalized();
       camera.target_W = mid;
-      camera.eye_W = mid + abeam * std::max(55.0, 1.4 * separation + 40.0) + up * 4.0;
-      camera.fov_y = 0.75;
+      camera.eye_W = mid + abeam * std::max(45.0, 1.1 * separation + 25.0) + up * 4.0;
+      camera.fov_y = 0.9;
+      camera.fog_scale = 0.35;
       break;
     }
     case ViewMode::kDsrv: {

@@ -31,6 +31,9 @@ struct CameraPose {
   double fov_y = 0.9;                                  ///< vertical field of view [rad]
   double near_clip = 0.1;                              ///< [m], > 0
   double far_clip = 2000.0;                            ///< [m], > near_clip
+  /// Scales the water's extinction along lines of sight, in [0, 1]. The thesis switched fog off
+  /// outside the DSRV view; the top and side views keep a little (0.35) so depth still reads.
+  double fog_scale = 1.0;
 };
 
 /// Where the vehicles are. Body frames follow the mesh convention: x forward, y port, z up (FLU),
@@ -39,7 +42,7 @@ struct ViewTargets {
   Eigen::Isometry3d X_W_dsrv = Eigen::Isometry3d::Identity();       ///< DSRV pose in W [m]
   Eigen::Isometry3d X_W_submarine = Eigen::Isometry3d::Identity();  ///< submarine pose in W [m]
   Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();                  ///< world up, unit
-  Eigen::Vector3d p_camera_dsrv = Eigen::Vector3d(2.2, 0, -0.6);    ///< DSRV camera in its body [m]
+  Eigen::Vector3d p_camera_dsrv = Eigen::Vector3d(7.6, 0, -0.3);    ///< DSRV camera in its body [m]
   double dsrv_camera_tilt = 0.6;  ///< DSRV camera looks this far below its body x axis [rad]
 };
 

@@ -116,7 +116,7 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
   sand.albedo = {0.42f, 0.38f, 0.30f};
   sand.specular = 0.02f;
   Material hull;
-  hull.albedo = {0.10f, 0.10f, 0.11f};
+  hull.albedo = {0.16f, 0.16f, 0.17f};
   hull.specular = 0.25f;
   hull.shininess = 40.0f;
   Material dsrv_paint;

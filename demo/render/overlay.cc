@@ -233,6 +233,22 @@ void Overlay::Draw(const InstrumentPanel& panel, const OverlayOptions& options,
                    std::vector<OperatorCommand>* commands) {
   const float scale = options.ui_scale > 0 ? options.ui_scale : 1.0f;
   ImGui::GetIO().FontGlobalScale = scale;
+  if (scale != laid_out_scale_) {
+    // ImGui sizes auto-resizing windows and tables over the frames after a change and hides or
+    // misplaces them meanwhile; lay the overlay out unseen first, so every frame is settled.
+    for (int pass = 0; pass < 3; ++pass) {
+      DrawContents(panel, options, nullptr);
+      ImGui::Render();
+      ImGui::NewFrame();
+    }
+    laid_out_scale_ = scale;
+  }
+  DrawContents(panel, options, commands);
+}
+
+void Overlay::DrawContents(const InstrumentPanel& panel, const OverlayOptions& options,
+                           std::vector<OperatorCommand>* commands) {
+  const float scale = options.ui_scale > 0 ? options.ui_scale : 1.0f;
   if (options.menu_bar) DrawMenus(panel, commands);
   if (options.instruments) {
     DrawInstruments(panel, scale, options.menu_bar ? ImGui::GetFrameHeight() : 0.0f);

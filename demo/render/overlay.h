@@ -48,7 +48,11 @@ class Overlay {
   void EndFrame();
 
  private:
+  void DrawContents(const InstrumentPanel& panel, const OverlayOptions& options,
+                    std::vector<OperatorCommand>* commands);
+
   ImGuiContext* context_ = nullptr;
+  float laid_out_scale_ = 0.0f;  // the UI scale the windows were last laid out at
   internal::GlApi gl_;
   std::unique_ptr<internal::ImGuiGl3> backend_;
   int width_ = 0;

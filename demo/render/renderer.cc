@@ -20,6 +20,7 @@ uniform vec3 u_eye;
 uniform vec3 u_up;
 uniform vec3 u_water;
 uniform vec3 u_extinction;
+uniform vec3 u_view_extinction;
 uniform float u_ambient;
 uniform float u_beam_scatter;
 uniform int u_light_count;
@@ -62,13 +63,13 @@ vec3 BeamScatter(vec3 p_end) {
       sum += LightRadiance(i, p, l) * exp(-u_extinction * t);
     }
   }
-  return sum * step_len * u_beam_scatter * 0.02;
+  return sum * step_len * u_beam_scatter * 0.006;
 }
 
 vec3 Fog(vec3 colour, vec3 p) {
   vec3 d = p - u_eye;
   float dist = length(d);
-  vec3 transmittance = exp(-u_extinction * dist);
+  vec3 transmittance = exp(-u_view_extinction * dist);
   return colour * transmittance + WaterColour(d / max(dist, 1e-4)) * (1.0 - transmittance) +
          BeamScatter(p);
 }
@@ -109,7 +110,8 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   vec3 v = normalize(u_eye - v_position);
   float sky = 0.5 + 0.5 * dot(n, u_up);
-  vec3 ambient = u_ambient * (0.04 + 3.0 * u_water) * (0.25 + 0.75 * sky);
+  // Dim daylight from above, already tinted by the water it came through.
+  vec3 ambient = u_ambient * mix(vec3(0.35), 3.0 * u_water, 0.6) * (0.25 + 0.75 * sky);
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
   for (int i = 0; i < u_light_count; ++i) {
@@ -166,9 +168,9 @@ in vec4 v_colour;
 out vec4 frag_colour;
 void main() {
   vec3 d = v_position - u_eye;
-  vec3 transmittance = exp(-u_extinction * length(d));
+  // Lines and particles are faint self-lit marks: they fade more slowly than reflected light.
+  vec3 transmittance = exp(-0.35 * u_view_extinction * length(d));
   vec3 c = v_colour.rgb * transmittance;
-  // Lines and particles are drawn over the scene, fading with distance like everything else.
   frag_colour = vec4(pow(clamp(c / (1.0 + 0.6 * c), 0.0, 1.0), vec3(1.0 / 2.2)),
                      v_colour.a * dot(transmittance, vec3(0.2, 0.5, 0.3)));
 }
@@ -227,11 +229,7 @@ class RendererImpl {
   }
 
   ~RendererImpl() {
-    for (GpuMesh& m : meshes_) {
-      gl_.DeleteVertexArrays(1, &m.vao);
-      gl_.DeleteBuffers(1, &m.vbo);
-      gl_.DeleteBuffers(1, &m.ebo);
-    }
+    ReleaseMeshes();
     gl_.DeleteVertexArrays(1, &empty_vao_);
     gl_.DeleteVertexArrays(1, &line_vao_);
     gl_.DeleteBuffers(1, &line_vbo_);
@@ -305,7 +303,21 @@ class RendererImpl {
   }
 
  private:
+  void ReleaseMeshes() {
+    for (GpuMesh& m : meshes_) {
+      gl_.DeleteVertexArrays(1, &m.vao);
+      gl_.DeleteBuffers(1, &m.vbo);
+      gl_.DeleteBuffers(1, &m.ebo);
+    }
+    meshes_.clear();
+  }
+
   void UploadNewMeshes(const RenderScene& scene) {
+    if (scene.uid() != scene_uid_) {
+      // Another scene than last time: its mesh ids mean other meshes.
+      ReleaseMeshes();
+      scene_uid_ = scene.uid();
+    }
     while (meshes_.size() < scene.meshes().size()) {
       const MeshData& data = scene.meshes()[meshes_.size()];
       std::vector<float> interleaved;
@@ -385,6 +397,9 @@ class RendererImpl {
     gl_.Uniform3fv(program.Uniform("u_water"), 1, look.water_colour.data());
     const Eigen::Vector3f extinction = look.extinction.cwiseMax(0.0f);
     gl_.Uniform3fv(program.Uniform("u_extinction"), 1, extinction.data());
+    const Eigen::Vector3f view_extinction =
+        extinction * float(std::clamp(camera.fog_scale, 0.0, 1.0));
+    gl_.Uniform3fv(program.Uniform("u_view_extinction"), 1, view_extinction.data());
     gl_.Uniform1f(program.Uniform("u_ambient"), std::max(look.ambient, 0.0f));
     gl_.Uniform1f(program.Uniform("u_beam_scatter"), std::max(look.beam_scatter, 0.0f));
     const int count = int(std::min(scene.lights().size(), RenderScene::kMaxLights));
@@ -482,6 +497,7 @@ class RendererImpl {
   GlProgram background_program_;
   GlProgram line_program_;
   std::vector<GpuMesh> meshes_;
+  std::uint64_t scene_uid_ = 0;
   unsigned empty_vao_ = 0;
   unsigned line_vao_ = 0;
   unsigned line_vbo_ = 0;

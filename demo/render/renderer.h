@@ -14,10 +14,10 @@ namespace avalon {
 /// The underwater look: light and colour are absorbed along every path through the water
 /// (Beer-Lambert, per colour channel, red first), so distant things fade into the water colour.
 struct UnderwaterLook {
-  Eigen::Vector3f water_colour{0.015f, 0.11f, 0.14f};  ///< colour of distant water, linear RGB
-  Eigen::Vector3f extinction{0.30f, 0.050f, 0.040f};   ///< per-channel extinction [1/m], >= 0
-  float ambient = 0.30f;      ///< dim downwelling daylight left at depth, >= 0 (0: none)
-  float beam_scatter = 0.6f;  ///< strength of the visible floodlight beams in the water, >= 0
+  Eigen::Vector3f water_colour{0.010f, 0.075f, 0.095f};  ///< colour of distant water, linear RGB
+  Eigen::Vector3f extinction{0.16f, 0.045f, 0.040f};     ///< per-channel extinction [1/m], >= 0
+  float ambient = 0.25f;      ///< dim downwelling daylight left at depth, >= 0 (0: none)
+  float beam_scatter = 1.0f;  ///< strength of the visible floodlight beams in the water, >= 0
   float marine_snow = 1.0f;   ///< density of drifting particles, 0 disables
 };
 

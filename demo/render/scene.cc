@@ -1,11 +1,35 @@
 #include "render/scene.h"
 
+#include <atomic>
 #include <stdexcept>
 #include <utility>
 
 namespace avalon {
 
-RenderScene::RenderScene(const Eigen::Vector3d& up_W) : up_W_(up_W) {
+std::uint64_t RenderScene::NextUid() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
+RenderScene::RenderScene(const RenderScene& other)
+    : uid_(NextUid()),
+      up_W_(other.up_W_),
+      meshes_(other.meshes_),
+      objects_(other.objects_),
+      lights_(other.lights_) {}
+
+RenderScene& RenderScene::operator=(const RenderScene& other) {
+  if (this != &other) {
+    uid_ = NextUid();
+    up_W_ = other.up_W_;
+    meshes_ = other.meshes_;
+    objects_ = other.objects_;
+    lights_ = other.lights_;
+  }
+  return *this;
+}
+
+RenderScene::RenderScene(const Eigen::Vector3d& up_W) : uid_(NextUid()), up_W_(up_W) {
   if (!up_W_.allFinite() || up_W_.norm() < 1e-9) {
     throw std::invalid_argument("RenderScene: up_W must be a finite non-zero vector");
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -55,6 +56,14 @@ class RenderScene {
 
   /// @param up_W unit "up" of the world (opposite to gravity); normalised here.
   explicit RenderScene(const Eigen::Vector3d& up_W = Eigen::Vector3d::UnitZ());
+  /// A copy is a new scene (new uid()): a renderer uploads its meshes afresh.
+  RenderScene(const RenderScene& other);
+  RenderScene& operator=(const RenderScene& other);
+  RenderScene(RenderScene&&) = default;
+  RenderScene& operator=(RenderScene&&) = default;
+
+  /// Unique per scene object, so a renderer drawing several scenes knows which meshes it holds.
+  std::uint64_t uid() const { return uid_; }
 
   MeshId AddMesh(MeshData mesh);
   /// Throws std::out_of_range for an unknown mesh.
@@ -81,6 +90,9 @@ class RenderScene {
   Eigen::Vector3d LightDirection_W(std::size_t i) const;
 
  private:
+  static std::uint64_t NextUid();
+
+  std::uint64_t uid_;
   Eigen::Vector3d up_W_;
   std::vector<MeshData> meshes_;
   std::vector<RenderObject> objects_;
