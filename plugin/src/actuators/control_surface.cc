@@ -61,7 +61,6 @@ void ValidateControlSurfaceSettings(const ControlSurfaceSettings& s) {
           "induced_drag_factor must be >= 0");
   require(std::isfinite(c.post_stall_normal) && c.post_stall_normal > 0,
           "post_stall_normal must be > 0");
-  require(s.control_slot >= -1 && s.control_slot < kControlSlots, "control_slot out of range");
 }
 
 ControlSurface::ControlSurface(const ControlSurfaceSettings& settings)

@@ -17,7 +17,6 @@
 #include <string_view>
 
 #include "avalon/actuators/servo.h"
-#include "avalon/coefficients.h"
 #include "avalon/effector.h"
 #include "avalon/types.h"
 
@@ -44,9 +43,6 @@ struct ControlSurfaceSettings {
   double area = 0.01;                     ///< planform area A [m²], > 0
   LiftCurve curve;
   ServoSettings servo;  ///< deflection limit, rate, lag
-  /// The surface's deflection also drives this coefficient control slot (kRudder...) when the
-  /// vehicle uses coefficient terms; -1 = none. Used by AttachVehicle.
-  int control_slot = -1;
 };
 
 void ValidateControlSurfaceSettings(const ControlSurfaceSettings& settings);

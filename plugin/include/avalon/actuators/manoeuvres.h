@@ -12,12 +12,28 @@ namespace avalon {
 
 struct ManoeuvreSettings {
   std::filesystem::path vehicle_file;
-  std::string configuration;  ///< "" = the file's default
-  double depth = 50;          ///< start depth of O [m]
-  double time_step = 0.01;    ///< Bullet fixed substep [s]
-  double rpm = 0;             ///< propulsion [rev/min]; 0 = the roles' cruise_rpm
-  double approach_time = 60;  ///< straight run before execution, fins at zero [s]
-  double max_time = 600;      ///< after execution [s]
+  std::string configuration;    ///< "" = the file's default
+  double depth = 50;            ///< start depth of O [m]
+  double time_step = 0.01;      ///< Bullet fixed substep [s]
+  double rpm = 0;               ///< propulsion [rev/min]; 0 = the roles' cruise_rpm
+  double initial_speed = 0;     ///< surge at the start of the approach [m/s]
+  double approach_time = 100;   ///< straight run before execution, fins at zero [s]
+  double water_density = 1025;  ///< [kg/m³] (REMUS 100's published figures use 1030)
+  /// Pitch hold for the straight line, turning circle and horizontal zig-zag: stern plane
+  /// δs = k_θ θ + k_q q (a positive δs pitches the bow down), as the depth-keeping autopilot of a
+  /// vehicle whose pitch is unstable with fixed planes (REMUS 100). 0 and 0 = planes held at zero.
+  double pitch_hold_gain = 0;       ///< k_θ [rad/rad]
+  double pitch_rate_hold_gain = 0;  ///< k_q [rad/(rad/s)]
+  /// Heading hold during the approach and the straight line: rudder δr = k_ψ (ψ − ψ0) + k_r r
+  /// (a positive δr turns to port), for a vehicle that is directionally unstable with the rudder
+  /// fixed (REMUS 100). Released when the manoeuvre is executed.
+  double heading_hold_gain = 0;       ///< k_ψ [rad/rad]
+  double heading_rate_hold_gain = 0;  ///< k_r [rad/(rad/s)]
+  /// Trim the vehicle neutral before the run: displaced volume = dry mass / ρ (the vehicle's
+  /// stated CB kept). For a model whose published buoyancy cannot be trimmed by its planes
+  /// (REMUS 100: B − W = 9 N at the CB), as a vehicle is ballasted before a trial.
+  bool trim_neutral = false;
+  double max_time = 600;  ///< after execution [s]
 };
 
 struct StraightLineResult {

@@ -37,8 +37,10 @@ class VectoredPropulsor final : public Effector {
   void SetAzimuth(double angle) { azimuth_.SetCommand(angle); }             ///< α command [rad]
   void SetElevation(double angle) { elevation_.SetCommand(angle); }         ///< ε command [rad]
 
-  double azimuth() const { return azimuth_.angle(); }      ///< present α [rad]
-  double elevation() const { return elevation_.angle(); }  ///< present ε [rad]
+  double azimuth() const { return azimuth_.angle(); }                     ///< present α [rad]
+  double elevation() const { return elevation_.angle(); }                 ///< present ε [rad]
+  double azimuth_limit() const { return azimuth_.settings().limit; }      ///< [rad]
+  double elevation_limit() const { return elevation_.settings().limit; }  ///< [rad]
   const Thruster& thruster() const { return thruster_; }
   Thruster& thruster() { return thruster_; }
 
