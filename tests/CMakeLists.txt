@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Fixtures and scenes shared by the tests (and, where it helps, the benchmarks).
 add_library(avalon_test_support STATIC
+  support/models.cc
   support/test_world.cc)
 target_include_directories(avalon_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(avalon_test_support PUBLIC avalon::avalon GTest::gtest)

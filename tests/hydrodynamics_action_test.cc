@@ -1,1 +1,113 @@
+// The Bullet contract of the hydrodynamics action: what it does to the body it takes over.
+#include "avalon/hydrodynamics_action.h"
+
+#include <cmath>
+#include <memory>
+
 #include <gtest/gtest.h>
+
+#include "avalon/effector.h"
+#include "support/models.h"
+#include "support/test_world.h"
+
+namespace avalon {
+namespace {
+
+using testing::kPi;
+using testing::kRho;
+using testing::SphereModel;
+using testing::TestWorld;
+
+TEST(HydrodynamicsAction, TakesOverGravityDampingGyroscopeAndSleep) {
+  TestWorld world;
+  auto& action = world.AddVehicle(SphereModel(0.5, 1.1, 0.47), Vector3(0, 0, 20));
+  btRigidBody* body = action.body();
+  EXPECT_TRUE(body->getFlags() & BT_DISABLE_WORLD_GRAVITY);
+  EXPECT_EQ(body->getGravity(), btVector3(0, 0, 0));
+  EXPECT_EQ(body->getLinearDamping(), btScalar(0));
+  EXPECT_EQ(body->getAngularDamping(), btScalar(0));
+  EXPECT_FALSE(body->getFlags() & BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  EXPECT_EQ(body->getActivationState(), DISABLE_DEACTIVATION);
+  // Bullet holds the dry mass plus the absorbed added mass (the mean of a sphere's is its own).
+  const double m = action.model().mass.mass;
+  EXPECT_NEAR(1.0 / body->getInvMass(), m + 2.0 / 3.0 * kPi * kRho * 0.125, 1e-3 * m);
+}
+
+TEST(HydrodynamicsAction, GivesGravityBackWhenDestroyed) {
+  TestWorld world;
+  btSphereShape shape(0.5);
+  btRigidBody body(btRigidBody::btRigidBodyConstructionInfo(100, nullptr, &shape));
+  world.world().addRigidBody(&body);
+  {
+    HydrodynamicsAction action(&body, SphereModel(0.5, 1.0, 0.0), world.water());
+    EXPECT_EQ(body.getGravity(), btVector3(0, 0, 0));
+  }
+  EXPECT_FALSE(body.getFlags() & BT_DISABLE_WORLD_GRAVITY);
+  EXPECT_NEAR(body.getGravity().length(), 9.81, 1e-5);
+  world.world().removeRigidBody(&body);
+}
+
+TEST(HydrodynamicsAction, RejectsStaticBodiesAndNonFiniteControls) {
+  TestWorld world;
+  btSphereShape shape(0.5);
+  btRigidBody fixed(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &shape));
+  EXPECT_THROW(HydrodynamicsAction(&fixed, SphereModel(0.5, 1.0, 0.0), world.water()),
+               std::invalid_argument);
+  EXPECT_THROW(HydrodynamicsAction(nullptr, SphereModel(0.5, 1.0, 0.0), world.water()),
+               std::invalid_argument);
+  auto& action = world.AddVehicle(SphereModel(0.5, 1.0, 0.0), Vector3(0, 0, 20));
+  EXPECT_THROW(action.SetControl(kRudder, std::nan("")), std::invalid_argument);
+}
+
+TEST(HydrodynamicsAction, WakesASleepingBodySoTheCurrentMovesIt) {
+  WaterSettings water;
+  water.current.velocity_ned = Vector3(0, 0.3, 0);
+  TestWorld world({}, water);
+  auto& action = world.AddVehicle(SphereModel(0.5, 1.0, 0.47), Vector3(0, 0, 20));
+  action.body()->setActivationState(ISLAND_SLEEPING);
+  world.Run(2.0);
+  EXPECT_GT(action.state().nu[kSway], 0.01);
+}
+
+TEST(HydrodynamicsAction, BulletDampingDoesNotDoubleTheDrag) {
+  // A user's body may come with Bullet damping set; the action removes it, so the decay of a
+  // neutral sphere follows the hydrodynamic drag alone (checked against the analytic law in
+  // physics_validation_test.cc). Here: no drag terms ⇒ no decay at all.
+  TestWorld world;
+  auto& action = world.AddVehicle(SphereModel(0.5, 1.0, 0.0), Vector3(0, 0, 20));
+  action.body()->setDamping(0.5, 0.5);  // overwritten below by a fresh action
+  HydrodynamicsAction again(action.body(), action.model(), world.water());
+  Vector6 nu = Vector6::Zero();
+  nu[kSurge] = 1.0;
+  world.SetBodyVelocity(action, nu);
+  world.Run(10.0);
+  EXPECT_NEAR(action.state().nu[kSurge], 1.0, 1e-5);
+}
+
+TEST(HydrodynamicsAction, PayloadAddsWeightAtItsPosition) {
+  // 50 kg taken aboard a neutral 1 m sphere: it starts sinking at 50 g / (m + 50 + m_a).
+  TestWorld world;
+  const VehicleModel model = SphereModel(0.5, 1.0, 0.0);
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 20));
+  action.AddEffector(std::make_unique<Payload>("people", 50.0, Vector3::Zero()));
+  const double dt = 1.0 / 240.0;
+  world.Run(dt, dt);
+  const double expected = 50.0 * 9.81 / (model.mass.mass + 50.0 + model.added_mass.matrix(2, 2));
+  EXPECT_NEAR(action.state().nu[kHeave] / dt, expected, 1e-3 * expected);
+  EXPECT_NEAR(action.state().mass, model.mass.mass + 50.0, 1e-9);
+}
+
+TEST(HydrodynamicsAction, SphereHullSurfacesAndFloatsAtArchimedesDraft) {
+  // A sphere of half the water's density floats with half its volume submerged: centre at the
+  // surface (the cap formula is exact).
+  TestWorld world;
+  VehicleModel model = SphereModel(0.5, 0.5, 0.47);
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 3));
+  action.SetHull(std::make_unique<SphereHull>(0.5, Vector3::Zero()));
+  world.Run(120.0);
+  EXPECT_NEAR(action.state().depth, 0.0, 0.01);
+  EXPECT_NEAR(action.state().wetted_fraction, 0.5, 0.01);
+}
+
+}  // namespace
+}  // namespace avalon

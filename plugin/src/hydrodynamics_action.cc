@@ -181,6 +181,18 @@ double HydrodynamicsAction::KineticEnergy() const {
   return 0.5 * state_.nu.dot(M_RB * state_.nu) + 0.5 * state_.nu_r.dot(added_mass_O_ * state_.nu_r);
 }
 
+void HydrodynamicsAction::ReadBodyVelocity(Vector3* v_W, Vector3* w_W) const {
+  const btVector3& v = body_->getLinearVelocity();
+  const btVector3& w = body_->getAngularVelocity();
+  if (shadow_valid_ && v == stored_v_W_ && w == stored_w_W_) {
+    *v_W = shadow_v_W_;
+    *w_W = shadow_w_W_;
+  } else {
+    *v_W = ToEigen(v);
+    *w_W = ToEigen(w);
+  }
+}
+
 void HydrodynamicsAction::ReadState(VehicleState* s) const {
   const btTransform& X_WB = body_->getWorldTransform();
   const Matrix3 R_WB = ToEigen(X_WB.getBasis());
@@ -189,8 +201,9 @@ void HydrodynamicsAction::ReadState(VehicleState* s) const {
   s->R_WS = R_WB * model_.R_BS;
   const Vector3 p_BoO_W = R_WB * p_BoO_B_;
   s->p_WoO_W = p_WB + p_BoO_W;
-  const Vector3 w_W = ToEigen(body_->getAngularVelocity());
-  const Vector3 v_O_W = ToEigen(body_->getLinearVelocity()) + w_W.cross(p_BoO_W);
+  Vector3 v_W, w_W;
+  ReadBodyVelocity(&v_W, &w_W);
+  const Vector3 v_O_W = v_W + w_W.cross(p_BoO_W);
   s->nu.head<3>() = s->R_WS.transpose() * v_O_W;
   s->nu.tail<3>() = s->R_WS.transpose() * w_W;
   s->current_S = s->R_WS.transpose() * water_.Current_W(s->p_WoO_W);
@@ -246,8 +259,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const btTransform& X_WB = body_->getWorldTransform();
   const Matrix3 R_WB = ToEigen(X_WB.getBasis());
   const Vector3 p_WB = ToEigen(X_WB.getOrigin());
-  const Vector3 v_read_W = ToEigen(body_->getLinearVelocity());
-  const Vector3 w_read_W = ToEigen(body_->getAngularVelocity());
+  Vector3 v_read_W, w_read_W;
+  ReadBodyVelocity(&v_read_W, &w_read_W);
 
   // Effectors: actuators, ballast, payloads, the skirt.
   EffectorOutput& out = effector_output_;
@@ -384,6 +397,14 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   angular_impulse_W += dt * contact_moment_W;
   body_->applyCentralImpulse(ToBullet(impulse_W));
   body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
+  shadow_v_W_ = v_B_next_W + dt * contact_force_W / bullet_mass_;
+  shadow_w_W_ = w_next_W + I_bullet_W.inverse() * (dt * contact_moment_W);
+  stored_v_W_ = body_->getLinearVelocity();
+  stored_w_W_ = body_->getAngularVelocity();
+  // With linear or angular factors (a user's 2-D constraint) Bullet scales the impulse; then the
+  // stored velocity is the only truth.
+  shadow_valid_ = body_->getLinearFactor() == btVector3(1, 1, 1) &&
+                  body_->getAngularFactor() == btVector3(1, 1, 1);
 
   s.nu_r = nu_r_next;
   s.nu = nu_r_next;

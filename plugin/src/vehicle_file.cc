@@ -134,7 +134,9 @@ void ReadCrossFlow(const ConfigTable& t, VehicleModel* model) {
   int line = 0;
   const size_t dot = field.find('.');
   const std::string section = field.substr(0, dot);
-  if (!section.empty() && root.Has(section)) {
+  if (section == "added_mass" && !root.Has(section) && root.Has("coefficients")) {
+    line = root.LineOf("coefficients");  // the matrix came from the derivatives there
+  } else if (!section.empty() && root.Has(section)) {
     line = root.LineOf(section);
     if (dot != std::string::npos) {
       if (const toml::table* table = root.document().root()[section].as_table()) {

@@ -30,7 +30,7 @@ TestWorld::TestWorld(const WorldFrame& frame, const WaterSettings& water_setting
   world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                      solver_.get(), config_.get());
   const Matrix3 R_WN = WorldFromNed(frame);
-  world_->setGravity(ToBullet(R_WN.col(2) * 9.81));
+  world_->setGravity(ToBullet(Vector3(R_WN.col(2) * 9.81)));
   WaterSettings settings = water_settings;
   settings.east_hint_W = R_WN.col(1);
   water_ = std::make_unique<Water>(settings, ToEigen(world_->getGravity()));

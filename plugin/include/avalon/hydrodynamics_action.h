@@ -116,6 +116,8 @@ class HydrodynamicsAction : public btActionInterface {
  private:
   void AddEffectorImpl(std::unique_ptr<Effector> effector);
   void ReadState(VehicleState* state) const;
+  /// Body velocity of its origin and angular velocity [m/s, rad/s], W (see shadow_v_W_).
+  void ReadBodyVelocity(Vector3* v_W, Vector3* w_W) const;
   void UpdateMassProperties(const std::vector<PointMass>& payloads);
 
   btRigidBody* body_;
@@ -142,6 +144,15 @@ class HydrodynamicsAction : public btActionInterface {
   Matrix6 mass_matrix_;
   Matrix3 inertia_O_;           ///< rigid-body inertia about O with payloads, S
   int saved_flags_ = 0;
+  // The velocity this action last gave the body, in double, and what Bullet stored of it. When
+  // Bullet's velocity is still exactly what was stored (no contact, no user change), the action
+  // continues from the double values, so a single-precision Bullet does not round away velocity
+  // changes below its resolution (slow approaches to a terminal or current velocity).
+  Vector3 shadow_v_W_ = Vector3::Zero();
+  Vector3 shadow_w_W_ = Vector3::Zero();
+  btVector3 stored_v_W_{0, 0, 0};
+  btVector3 stored_w_W_{0, 0, 0};
+  bool shadow_valid_ = false;
 };
 
 }  // namespace avalon

@@ -97,8 +97,9 @@ const toml::node& ConfigTable::Require(std::string_view key) const {
   MarkUsed(key);
   const toml::node* node = table_->get(key);
   if (node == nullptr) {
-    throw ConfigError(document_->source(), int(table_->source().begin.line), FieldName(key),
-                      "missing required field");
+    // A missing section has no line; a missing field is reported at its table's header.
+    const int line = path_.empty() ? 0 : int(table_->source().begin.line);
+    throw ConfigError(document_->source(), line, FieldName(key), "missing required field");
   }
   return *node;
 }

@@ -27,9 +27,9 @@ namespace avalon {
 
 /// One force-producing actuator as the allocator sees it.
 struct ThrusterChannel {
-  Vector3 position = Vector3::Zero();     ///< from O [m], S
-  Vector3 direction = Vector3::UnitX();   ///< thrust axis for positive command, S (unit)
-  double max_thrust = 1.0;                ///< [N], > 0
+  Vector3 position = Vector3::Zero();    ///< from O [m], S
+  Vector3 direction = Vector3::UnitX();  ///< thrust axis for positive command, S (unit)
+  double max_thrust = 1.0;               ///< [N], > 0
 };
 
 /// Least-squares thrust allocation τ = B f (Fossen 2011 §12.3, unweighted pseudo-inverse), with
@@ -49,8 +49,8 @@ class ThrustAllocator {
 
  private:
   std::vector<ThrusterChannel> channels_;
-  Eigen::MatrixXd B_;      ///< 6 × n
-  Eigen::MatrixXd pinv_;   ///< n × 6
+  Eigen::MatrixXd B_;     ///< 6 × n
+  Eigen::MatrixXd pinv_;  ///< n × 6
 };
 
 enum class GuidanceMode { kOff, kHold, kStation, kLanding, kDepart };
@@ -60,38 +60,40 @@ enum class VerticalReference { kNone, kDepth, kAltitude };
 
 struct HoldGoal {
   VerticalReference vertical = VerticalReference::kDepth;
-  double depth = 0;          ///< of O [m]
-  double altitude = 10;      ///< of O above the seabed [m]
+  double depth = 0;      ///< of O [m]
+  double altitude = 10;  ///< of O above the seabed [m]
   bool hold_heading = true;
-  double heading = 0;        ///< ψ [rad]
+  double heading = 0;  ///< ψ [rad]
   bool hold_speed = true;
-  double speed = 0;          ///< surge through the water [m/s]
+  double speed = 0;  ///< surge through the water [m/s]
 };
 
 /// The hatch seat the guidance lands on, in NED.
 struct SeatTarget {
-  Vector3 center_ned = Vector3::Zero();     ///< centre of the seat face [m]
-  Vector3 normal_ned = -Vector3::UnitZ();   ///< unit, out of the seat (up for a seat on deck)
-  Vector3 velocity_ned = Vector3::Zero();   ///< of the seat (a moving submarine) [m/s]
-  EulerAngles attitude;                     ///< submarine's φ (list), θ (trim), ψ (heading)
+  Vector3 center_ned = Vector3::Zero();    ///< centre of the seat face [m]
+  Vector3 normal_ned = -Vector3::UnitZ();  ///< unit, out of the seat (up for a seat on deck)
+  Vector3 velocity_ned = Vector3::Zero();  ///< of the seat (a moving submarine) [m/s]
+  EulerAngles attitude;                    ///< submarine's φ (list), θ (trim), ψ (heading)
 };
 
 struct AutopilotSettings {
-  double position_bandwidth = 0.3;   ///< ω_n of the translational loops [rad/s]
-  double attitude_bandwidth = 0.4;   ///< ω_n of the yaw and pitch loops [rad/s]
-  double damping_ratio = 1.0;        ///< ζ of every loop
-  double integral_time = 25.0;       ///< T_i of the translational integrators [s]
-  double integral_limit = 0.5;       ///< |∫e| bound per axis [m·s / s]: anti-windup
-  double speed_gain = 0.5;           ///< surge speed-hold gain [1/s]
-  double transit_speed = 0.6;        ///< speed of the guidance reference when far [m/s]
-  double standoff = 2.5;             ///< hover point: rim this far above the seat [m]
-  double capture_radius = 0.15;      ///< rim within this of the hover point to descend [m]
-  double capture_heading = 0.035;    ///< heading within this to descend [rad]
-  double capture_attitude = 0.026;   ///< roll and pitch within this of the target [rad]
-  double capture_time = 3.0;         ///< all of that held this long [s]
-  double descent_speed = 0.15;       ///< along the seat normal [m/s]
-  double press_force = 1500.0;       ///< after touch-down, push the skirt onto the seat [N]
-  double ascent_speed = 0.25;        ///< Depart [m/s]
+  double position_bandwidth = 0.3;       ///< ω_n of the translational loops [rad/s]
+  double attitude_bandwidth = 0.4;       ///< ω_n of the yaw and pitch loops [rad/s]
+  double damping_ratio = 1.0;            ///< ζ of every loop
+  double integral_time = 25.0;           ///< T_i of the translational integrators [s]
+  double integral_limit = 0.3;           ///< |∫e|/T_i bound per axis [m]: anti-windup
+  double integral_zone = 0.5;            ///< integrate only within this of the reference [m]
+  double reference_deceleration = 0.02;  ///< the reference slows at this towards a goal [m/s^2]
+  double speed_gain = 0.5;               ///< surge speed-hold gain [1/s]
+  double transit_speed = 0.6;            ///< speed of the guidance reference when far [m/s]
+  double standoff = 2.5;                 ///< hover point: rim this far above the seat [m]
+  double capture_radius = 0.15;          ///< rim within this of the hover point to descend [m]
+  double capture_heading = 0.035;        ///< heading within this to descend [rad]
+  double capture_attitude = 0.026;       ///< roll and pitch within this of the target [rad]
+  double capture_time = 3.0;             ///< all of that held this long [s]
+  double descent_speed = 0.15;           ///< along the seat normal [m/s]
+  double press_force = 3000.0;           ///< after touch-down, push the skirt onto the seat [N]
+  double ascent_speed = 0.25;            ///< Depart [m/s]
 };
 
 /// What the autopilot reads each update.
@@ -103,14 +105,14 @@ struct AutopilotInputs {
   double altitude = 0;                        ///< of O above the seabed [m]
   Vector3 rim_S = Vector3::Zero();            ///< controlled point for Landing, from O, S
   bool rim_contact = false;                   ///< rim touching the seat
-  bool sealed = false;                        ///< seal holding (thrusters stop)
+  bool sealed = false;                        ///< skirt dry and holding (thrusters stop)
 };
 
 struct AutopilotOutputs {
-  Wrench desired;                    ///< about O, S
+  Wrench desired;  ///< about O, S
   double fractions[ThrustAllocator::kMaxChannels] = {};
-  double roll_target = 0;            ///< for the trim system [rad]
-  double pitch_target = 0;           ///< [rad]
+  double roll_target = 0;   ///< for the trim system [rad]
+  double pitch_target = 0;  ///< [rad]
 };
 
 class Autopilot {

@@ -70,35 +70,35 @@ struct SkirtSettings {
 
 struct MatingSettings {
   SkirtSettings skirt;
-  double tilt_tolerance = 0.035;      ///< skirt axis to seat normal [rad] (2°)
-  double offset_tolerance = 0.10;     ///< rim centre to seat centre, in the seat plane [m]
-  double seat_hold_time = 2.0;        ///< alignment held this long before SEATED [s]
-  double contact_loss_time = 0.5;     ///< CONTACT ends after this long without contact [s]
-  double hard_landing_speed = 0.3;    ///< normal approach speed above which a landing is hard [m/s]
-  double seat_timeout = 60.0;         ///< in CONTACT this long without seating: report why [s]
-  double dewater_stall_time = 15.0;   ///< ΔP held short of the sea's this long: dewatering fails [s]
-  double imposed_gap = 0.0;           ///< extra rim gap (debris, damaged seat face) [m], >= 0
-  double seal_loss_fraction = 0.25;   ///< SEALED skirt refilled to this fraction: seal lost
+  double tilt_tolerance = 0.035;     ///< skirt axis to seat normal [rad] (2°)
+  double offset_tolerance = 0.10;    ///< rim centre to seat centre, in the seat plane [m]
+  double seat_hold_time = 2.0;       ///< alignment held this long before SEATED [s]
+  double contact_loss_time = 0.5;    ///< CONTACT ends after this long without contact [s]
+  double hard_landing_speed = 0.3;   ///< normal approach speed above which a landing is hard [m/s]
+  double seat_timeout = 60.0;        ///< in CONTACT this long without seating: report why [s]
+  double dewater_stall_time = 15.0;  ///< ΔP held short of the sea's this long: dewatering fails [s]
+  double imposed_gap = 0.0;          ///< extra rim gap (debris, damaged seat face) [m], >= 0
+  double seal_loss_fraction = 0.25;  ///< SEALED skirt refilled to this fraction: seal lost
   /// Run the procedure by itself: dewater once seated, open hatches, transfer, flood, release.
   bool automatic = true;
-  double hatch_time = 20.0;           ///< SEALED to TRANSFER: drain the trunk, open hatches [s]
-  int rescuees = 24;                  ///< people to take off (DSRV capacity 24)
-  double rescuee_mass = 80.0;         ///< each [kg]
-  double transfer_interval = 5.0;     ///< one person through the hatch every [s]
-  double clear_height = 0.5;          ///< rim this far above the seat counts as lifted clear [m]
+  double hatch_time = 20.0;        ///< SEALED to TRANSFER: drain the trunk, open hatches [s]
+  int rescuees = 24;               ///< people to take off (DSRV capacity 24)
+  double rescuee_mass = 80.0;      ///< each [kg]
+  double transfer_interval = 5.0;  ///< one person through the hatch every [s]
+  double clear_height = 0.5;       ///< rim this far above the seat counts as lifted clear [m]
 };
 
 /// What the monitor reads each substep, in W.
 struct MatingGeometry {
-  Vector3 rim_center = Vector3::Zero();   ///< centre of the rim's sealing face [m]
-  Vector3 rim_axis = -Vector3::UnitZ();   ///< unit, out of the skirt (towards the seat)
-  Vector3 seat_center = Vector3::Zero();  ///< centre of the seat face [m]
-  Vector3 seat_normal = Vector3::UnitZ(); ///< unit, out of the seat face (towards the DSRV)
-  Vector3 rim_velocity = Vector3::Zero(); ///< of the rim centre relative to the seat [m/s]
-  int contact_points = 0;                 ///< rim–seat contact points this substep
-  double contact_impulse = 0;             ///< sum of their normal impulses this substep [N·s]
-  double sea_pressure = 0;                ///< gauge pressure at the seat [Pa], >= 0
-  double water_density = 1025.0;          ///< [kg/m^3]
+  Vector3 rim_center = Vector3::Zero();    ///< centre of the rim's sealing face [m]
+  Vector3 rim_axis = -Vector3::UnitZ();    ///< unit, out of the skirt (towards the seat)
+  Vector3 seat_center = Vector3::Zero();   ///< centre of the seat face [m]
+  Vector3 seat_normal = Vector3::UnitZ();  ///< unit, out of the seat face (towards the DSRV)
+  Vector3 rim_velocity = Vector3::Zero();  ///< of the rim centre relative to the seat [m/s]
+  int contact_points = 0;                  ///< rim–seat contact points this substep
+  double contact_impulse = 0;              ///< sum of their normal impulses this substep [N·s]
+  double sea_pressure = 0;                 ///< gauge pressure at the seat [Pa], >= 0
+  double water_density = 1025.0;           ///< [kg/m^3]
 };
 
 /// One entry of the log: a phase change, or a notable event within a phase (from == to).
@@ -113,12 +113,12 @@ struct MatingEvent {
 
 /// The skirt's water and pressure (the dewatering, seal and flooding physics).
 struct SkirtSealState {
-  double water_volume = 0;       ///< water in the skirt [m^3]
-  double pressure_difference = 0; ///< sea minus skirt pressure ΔP [Pa], >= 0
-  double mean_gap = 0;           ///< mean gap between rim and seat [m]
-  double leak_rate = 0;          ///< inflow through the gap [m^3/s]
-  double pump_rate = 0;          ///< outflow through the pump [m^3/s]
-  double flood_rate = 0;         ///< inflow through the flood valve [m^3/s]
+  double water_volume = 0;         ///< water in the skirt [m^3]
+  double pressure_difference = 0;  ///< sea minus skirt pressure ΔP [Pa], >= 0
+  double mean_gap = 0;             ///< mean gap between rim and seat [m]
+  double leak_rate = 0;            ///< inflow through the gap [m^3/s]
+  double pump_rate = 0;            ///< outflow through the pump [m^3/s]
+  double flood_rate = 0;           ///< inflow through the flood valve [m^3/s]
 };
 
 /// Mean gap around the rim [m]: the rim of radius R tilted by `tilt` on a flat seat touches on one
@@ -154,16 +154,16 @@ class MatingMonitor {
   double skirt_area() const { return skirt_area_; }
 
   // Measured geometry of the last update.
-  double tilt() const { return tilt_; }            ///< [rad]
-  double offset() const { return offset_; }        ///< [m]
-  double rim_height() const { return height_; }    ///< rim centre above the seat face [m]
+  double tilt() const { return tilt_; }          ///< [rad]
+  double offset() const { return offset_; }      ///< [m]
+  double rim_height() const { return height_; }  ///< rim centre above the seat face [m]
 
   // Results.
   bool landed() const { return landed_; }
-  double landing_speed() const { return landing_speed_; }    ///< normal approach speed [m/s]
+  double landing_speed() const { return landing_speed_; }  ///< normal approach speed [m/s]
   bool hard_landing() const { return hard_landing_; }
-  double landing_impulse() const { return landing_impulse_; } ///< peak in the first second [N·s]
-  double peak_impulse() const { return peak_impulse_; }       ///< peak of any substep [N·s]
+  double landing_impulse() const { return landing_impulse_; }  ///< peak in the first second [N·s]
+  double peak_impulse() const { return peak_impulse_; }        ///< peak of any substep [N·s]
   bool failed() const { return failed_; }
   std::string_view failure() const { return std::string_view(failure_.data()); }
   bool lifted_clear() const { return lifted_clear_; }

@@ -1,0 +1,154 @@
+// ScenarioRunner: builds a scenario's world (seabed, submarine, DSRV with its vehicle file's
+// actuators, water and current) and runs it substep by substep, headless and deterministic.
+//
+//   avalon::ScenarioRunner runner(avalon::LoadScenario("assets/scenarios/aligned_approach.toml"));
+//   std::ofstream csv("out.csv");
+//   runner.SetTelemetry(&csv);
+//   runner.Run();                       // or: while (!runner.finished()) runner.Step();
+//   avalon::ScenarioSummary summary = runner.Summary();
+//
+// A renderer steps it frame by frame (Advance) and reads every body's pose, the DSRV's
+// VehicleState, the actuators, the mating phase and skirt pressure between frames.
+//
+// World frame W: z up, gravity (0, 0, −g); NED's north is W's +y, east +x, the NED origin at
+// W's origin (the mean free surface). Same scenario, same telemetry, bit for bit: fixed substep,
+// no wall clock, timeline and effectors in file order.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "avalon/docking/autopilot.h"
+#include "avalon/docking/mating.h"
+#include "avalon/docking/submarine_model.h"
+#include "avalon/frames.h"
+#include "avalon/scenario/scenario.h"
+#include "avalon/vehicle_state.h"
+
+class btDiscreteDynamicsWorld;
+class btRigidBody;
+
+namespace avalon {
+
+class AttachedVehicle;
+class Water;
+
+/// A rigid pose in the Bullet world: R_WB and p_WoBo_W of the body frame B.
+struct BodyPose {
+  Matrix3 R_WB = Matrix3::Identity();
+  Vector3 p_W = Vector3::Zero();
+};
+
+/// The outcome of a run.
+struct ScenarioSummary {
+  std::string name;
+  bool passed = false;
+  std::vector<std::string> failed_criteria;  ///< empty when passed
+  double time = 0;                           ///< simulated [s]
+  MatingPhase final_phase = MatingPhase::kFree;
+  double phase_times[kMatingPhaseCount];  ///< first entry [s], < 0 if never
+  bool landed = false;
+  double landing_speed = 0;  ///< [m/s]
+  bool hard_landing = false;
+  double landing_impulse = 0;       ///< peak rim–seat impulse of the first second [N·s]
+  double peak_contact_impulse = 0;  ///< any DSRV contact, any substep [N·s]
+  double min_clearance = 0;         ///< DSRV hull to submarine hull and sail [m]
+  bool hull_contact = false;        ///< DSRV hull touched the submarine
+  double min_rim_height = 0;        ///< rim centre above the target seat [m]
+  bool mating_failed = false;
+  std::string mating_failure;
+  bool lifted_clear = false;
+  int rescuees_aboard = 0;
+  std::vector<MatingEvent> events;
+  std::vector<std::string> notes;  ///< guidance messages (trim authority, ...)
+};
+
+/// Writes the summary as text (what avalon-sim prints).
+void WriteSummary(const ScenarioSummary& summary, std::ostream& out);
+
+class ScenarioRunner {
+ public:
+  /// Builds the world. Throws ConfigError (vehicle file problems, a scenario the vehicle cannot
+  /// run such as a thruster name it lacks) naming the file and field.
+  explicit ScenarioRunner(Scenario scenario);
+  ~ScenarioRunner();
+  ScenarioRunner(const ScenarioRunner&) = delete;
+  ScenarioRunner& operator=(const ScenarioRunner&) = delete;
+
+  /// CSV telemetry sink (header written at once); nullptr stops it. Not owned.
+  void SetTelemetry(std::ostream* csv);
+
+  /// One fixed substep. Never throws; allocation-free except for telemetry stream I/O.
+  void Step();
+  /// Steps until `time` [s] (or the end).
+  void Advance(double time);
+  /// Runs to the scenario's duration.
+  void Run() { Advance(scenario_.duration); }
+  bool finished() const;
+  double time() const { return time_; }
+  double substep() const { return substep_; }
+
+  const Scenario& scenario() const { return scenario_; }
+  btDiscreteDynamicsWorld& world() const { return *world_; }
+  const Water& water() const { return *water_; }
+  btRigidBody* dsrv_body() const { return dsrv_body_; }
+  btRigidBody* submarine_body() const { return sub_body_; }
+  AttachedVehicle& dsrv() const { return *dsrv_; }
+  const VehicleState& dsrv_state() const;
+  BodyPose dsrv_pose() const;
+  BodyPose submarine_pose() const;
+  /// The submarine's kinematic model (also holds the resting boat's pose).
+  const SubmarineModel& submarine() const { return *sub_model_; }
+  const MatingMonitor& mating() const { return *mating_; }
+  const Autopilot& autopilot() const { return *autopilot_; }
+  /// Thrust fraction [-1, 1] the autopilot asked of each allocator channel.
+  const AutopilotOutputs& controls() const { return controls_; }
+  /// Names of the allocator channels (thrusters and propulsor), in order.
+  const std::vector<std::string>& channel_names() const { return channel_names_; }
+  /// Present hull clearance DSRV–submarine [m] (negative: penetration).
+  double clearance() const { return clearance_; }
+  /// The target seat's centre and outward normal in W.
+  Vector3 seat_center_W() const;
+  Vector3 seat_normal_W() const;
+
+  ScenarioSummary Summary() const;
+
+ private:
+  struct Impl;
+  void ApplyTimeline();
+  void MoveSubmarine();
+  void ReadContacts();
+  void UpdateControls();
+  void WriteTelemetryHeader();
+  void WriteTelemetryRow();
+
+  Scenario scenario_;
+  double substep_;
+  double time_ = 0;
+  long long step_count_ = 0;
+  std::unique_ptr<Impl> impl_;
+  btDiscreteDynamicsWorld* world_ = nullptr;
+  std::unique_ptr<Water> water_;
+  btRigidBody* dsrv_body_ = nullptr;
+  btRigidBody* sub_body_ = nullptr;
+  std::unique_ptr<AttachedVehicle> dsrv_;
+  std::unique_ptr<SubmarineModel> sub_model_;
+  std::unique_ptr<MatingMonitor> mating_;
+  std::unique_ptr<Autopilot> autopilot_;
+  AutopilotOutputs controls_;
+  std::vector<std::string> channel_names_;
+  size_t next_event_ = 0;
+  int target_seat_ = 0;
+  double clearance_ = 1e300;
+  double min_clearance_ = 1e300;
+  double min_rim_height_ = 1e300;
+  bool hull_contact_ = false;
+  double peak_impulse_ = 0;
+  double next_telemetry_ = 0;
+  std::ostream* telemetry_ = nullptr;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace avalon

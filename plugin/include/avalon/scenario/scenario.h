@@ -1,0 +1,142 @@
+// Scenario files (TOML): a docking or collision test as data. docs/docking.md is the reference;
+// assets/scenarios/*.toml are the examples. A scenario gives the seabed depth, the submarine
+// (pose with list and trim, resting on the seabed or moving under the thesis's kinematic model),
+// the current, the DSRV (vehicle file, start pose, skirt), a timeline of commands and autopilot
+// goals, and the pass/fail criteria.
+//
+// Units in the file are SI except fields whose name ends in `_deg` (degrees). Positions are NED
+// [m] from the water's origin on the surface; body-frame points are SNAME (x forward, y starboard,
+// z down) from the vehicle's reference point O.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "avalon/docking/autopilot.h"
+#include "avalon/docking/mating.h"
+#include "avalon/docking/submarine_model.h"
+#include "avalon/frames.h"
+#include "avalon/types.h"
+#include "avalon/water.h"
+
+namespace avalon {
+
+/// A rescue-hatch seat on the submarine: a flat disc on the deck.
+struct SeatSpec {
+  std::string name = "aft";
+  /// Centre of the seat face from O [m], submarine S (assets/meshes/features.toml, FLU → FRD).
+  Vector3 position = Vector3(-10, 0, -5.18);
+  double radius = 0.85;  ///< seat face [m], > skirt rim radius
+};
+
+struct SubmarineSpec {
+  /// "resting": a static body on the seabed; "moving": a kinematic body under SubmarineModel.
+  std::string mode = "resting";
+  double length = 110.3;    ///< hull [m] (688 class, vehicle-data.md §3.3)
+  double diameter = 10.06;  ///< hull [m] (688 class beam)
+  /// Sail box, length/breadth/height [m], and its centre from O [m], S (tools/make_assets).
+  Vector3 sail_size = Vector3(13.0, 2.6, 7.0);
+  Vector3 sail_position = Vector3(20.5, 0, -7.6);
+  Vector3 position_ned = Vector3(0, 0, 0);  ///< O [m]; for "resting" the depth is set on the bed
+  EulerAngles attitude;                     ///< list φ, trim θ, heading ψ [rad]
+  SubmarineModelSettings model;             ///< for "moving"
+  double speed = 0;                         ///< initial u for "moving" [m/s]
+  double yaw_rate = 0;                      ///< initial r for "moving" [rad/s]
+  std::vector<SeatSpec> seats{SeatSpec{}};
+};
+
+/// The DSRV's collision geometry (primitives: a capsule hull and the skirt rim as a ring of
+/// spheres) and its skirt, in S from O.
+struct DsrvSpec {
+  std::filesystem::path vehicle_file;         ///< the vehicle (model and actuators)
+  std::string configuration;                  ///< vehicle configuration, "" = the file's default
+  Vector3 position_ned = Vector3(0, 0, 100);  ///< O at start [m]
+  EulerAngles attitude;                       ///< at start [rad]
+  Vector3 velocity = Vector3::Zero();         ///< at start, over ground [m/s], S
+  double hull_length = 15.0;                  ///< [m] (49 ft, vehicle-data.md §3.1)
+  double hull_diameter = 2.4;                 ///< [m] (8 ft)
+  Vector3 hull_center = Vector3::Zero();      ///< capsule centre from O [m], S
+  Vector3 rim_center = Vector3(0, 0, 1.8);    ///< centre of the rim face [m], S (features.toml)
+  Vector3 rim_axis = Vector3(0, 0, 1);        ///< unit, out of the skirt, S
+  int rim_spheres = 16;                       ///< spheres that make up the rim, >= 3
+  double rim_sphere_radius = 0.04;            ///< [m]
+  Vector3 cabin = Vector3(0, 0, 0);           ///< where rescuees sit [m], S
+  Vector3 ballast = Vector3(0, 0, 0.5);       ///< variable ballast passed to the submarine [m], S
+  double friction = 0.6;
+};
+
+/// One entry of the timeline, applied at the first substep at or after `time`.
+struct TimelineEntry {
+  enum class Kind {
+    kGoalOff,      ///< autopilot off (manual control)
+    kGoalHold,     ///< depth/altitude, heading, speed hold
+    kGoalStation,  ///< station keeping
+    kGoalLand,     ///< approach and land on `seat`
+    kGoalDepart,   ///< lift off the seat
+    kThruster,     ///< set an actuator: value in [-1, 1] of its maximum shaft speed
+    kTrim,         ///< set a trim system's forward fraction
+    kMating,       ///< `action`: dewater, transfer, flood
+    kCurrent,      ///< new uniform current
+    kSubmarine,    ///< command the moving submarine: speed, yaw_rate
+  };
+  double time = 0;
+  Kind kind = Kind::kGoalOff;
+  int line = 0;  ///< in the file, for messages
+  HoldGoal hold;
+  Vector3 position_ned = Vector3::Zero();
+  double heading = 0;
+  std::string seat;  ///< for kGoalLand
+  std::string name;  ///< actuator for kThruster / kTrim
+  double value = 0;
+  std::string action;                      ///< for kMating
+  Vector3 velocity_ned = Vector3::Zero();  ///< for kCurrent
+  double speed = 0, yaw_rate = 0;          ///< for kSubmarine
+};
+
+/// Pass/fail: every stated criterion must hold.
+struct ScenarioCriteria {
+  std::optional<MatingPhase> reach;          ///< this phase must be entered...
+  double within = 1e300;                     ///< ...by this time [s]
+  std::optional<MatingPhase> avoid;          ///< this phase must never be entered
+  std::optional<bool> hard_landing;          ///< the landing must (true) or must not be hard
+  std::optional<bool> mating_failure;        ///< the mating must (true) or must not fail
+  std::string failure_contains;              ///< the failure reason must contain this
+  std::optional<bool> lift_clear;            ///< the DSRV must lift clear of the seat
+  std::optional<double> min_clearance;       ///< hull clearance to the submarine stays above [m]
+  std::optional<bool> contact;               ///< there must (not) be hull contact with the sub
+  std::optional<double> max_rescuees_short;  ///< at most this many rescuees left behind
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source;       ///< file it came from
+  double duration = 120.0;  ///< [s], > 0
+  int substeps_per_second = 240;
+  double telemetry_interval = 0.1;  ///< [s]; 0 = every substep
+  double seabed_depth = 150.0;      ///< [m]
+  double seabed_friction = 0.8;
+  WaterSettings water;
+  SubmarineSpec submarine;
+  DsrvSpec dsrv;
+  MatingSettings mating;
+  AutopilotSettings autopilot;
+  std::vector<TimelineEntry> timeline;  ///< sorted by time, file order among equal times
+  ScenarioCriteria criteria;
+};
+
+/// Reads a scenario file. Throws ConfigError naming file, line and field for a syntax error, an
+/// unknown field, a wrong type, a value out of range, an unknown goal or phase name, or a seat
+/// name that the submarine does not have.
+Scenario LoadScenario(const std::filesystem::path& path);
+/// The same from text; relative paths resolve against `directory`.
+Scenario ParseScenario(std::string_view toml_text, std::string_view source_name,
+                       const std::filesystem::path& directory = {});
+
+/// The phase of a name as the file and telemetry write it ("SEALED"); nullopt if unknown.
+std::optional<MatingPhase> ParseMatingPhase(std::string_view name);
+
+}  // namespace avalon
