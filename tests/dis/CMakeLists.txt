@@ -59,3 +59,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     COMMAND dis_fuzz_decoder -runs=20000 -seed=1278 ${_fuzz_scratch}
             ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 endif()
+
+# Google Benchmark program (Release builds): codec, dead reckoning, Player check, listener frame.
+avalon_add_benchmark(avalon_dis_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/../benchmarks/dis_benchmark.cc)
+if(TARGET avalon_dis_benchmark)
+  target_link_libraries(avalon_dis_benchmark PRIVATE avalon::dis)
+endif()

@@ -1,8 +1,11 @@
 // DisListener: the Ghost side of DIS, for an instructor station or any node that draws others.
 //
-// Typical use, once per frame:
-//   avalon::DisListener listener({.exercise_id = 1, .origin = {36.6, -121.9, 0}});
-//   listener.Poll(now);                       // drains the socket; never waits
+// Typical use (the demo's --dis-view):
+//   avalon::DisListenerSettings settings;
+//   settings.origin = {36.6, -121.9, 0};            // this station's NED origin
+//   avalon::DisListener listener(settings);          // port 3000 on every interface
+//   // every frame, with a steady clock in seconds:
+//   listener.Poll(now);                              // drains the socket; never waits
 //   for (const avalon::RemoteEntity& e : listener.entities()) Draw(e.position_ned, e.R_NS);
 #pragma once
 

@@ -1,11 +1,17 @@
 // DisPublisher: the Player side of DIS for a simulation that knows its vehicles' VehicleState.
 //
-// Typical use, once per rendered or simulated frame:
-//   avalon::DisPublisher publisher({.exercise_id = 1, .origin = {36.6, -121.9, 0}, .udp = {}});
-//   int dsrv = publisher.AddEntity({.id = {1, 1, 1}, .type = avalon::kDsrvEntityType,
-//                                   .marking = "DSRV-1"});
-//   publisher.Publish(dsrv, action.state());  // sends only when thresholds or heartbeat say so
-//   publisher.Deactivate(dsrv, time);         // on exit
+// Typical use (the demo's --dis-send):
+//   avalon::DisPublisherSettings settings;
+//   settings.origin = {36.6, -121.9, 0};           // the scene's NED origin on the Earth
+//   avalon::DisPublisher publisher(settings);       // broadcast to port 3000 by default
+//   avalon::DisEntitySettings dsrv;
+//   dsrv.id = {1, 1, 1};
+//   dsrv.marking = "DSRV-1";
+//   const int handle = publisher.AddEntity(dsrv);
+//   // every frame:
+//   publisher.Publish(handle, action.state());      // sends only when thresholds or heartbeat say
+//   // on exit:
+//   publisher.Deactivate(handle, time);
 #pragma once
 
 #include <array>
