@@ -97,7 +97,7 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
   bool primitive = false;
   const std::string& dir = settings.mesh_dir;
   const MeshId seabed_mesh = scene->AddMesh(LoadOrPrimitive(
-      dir, "seabed.off", [] { return MakeTerrain(600.0f, 120, 1.5f); }, &primitive));
+      dir, "seabed.off", [] { return MakeTerrain(600.0f, 60, 1.5f); }, &primitive));
   const MeshId sub_mesh =
       scene->AddMesh(LoadOrPrimitive(dir, "submarine.off", PrimitiveSubmarine, &primitive));
   const MeshId dsrv_mesh =

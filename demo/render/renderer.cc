@@ -49,39 +49,50 @@ vec3 LightRadiance(int i, vec3 p, out vec3 l) {
 vec3 BeamScatter(vec3 p_end) {
   if (u_beam_scatter <= 0.0 || u_light_count == 0) return vec3(0.0);
   vec3 ray = p_end - u_eye;
-  float len = min(length(ray), 40.0);
-  vec3 dir = normalize(ray);
-  const int kSteps = 8;
-  float step_len = len / float(kSteps);
+  float len = min(length(ray), 60.0);
+  vec3 dir = ray / max(length(ray), 1e-4);
   vec3 sum = vec3(0.0);
-  for (int s = 0; s < kSteps; ++s) {
-    // Jitter-free midpoints: stable images for the golden tests.
-    float t = (float(s) + 0.5) * step_len;
-    vec3 p = u_eye + dir * t;
-    vec3 l;
-    for (int i = 0; i < u_light_count; ++i) {
-      sum += LightRadiance(i, p, l) * exp(-u_extinction * t);
-    }
+  for (int i = 0; i < u_light_count; ++i) {
+    // Single scattering from a lamp of falloff R^2 / (R^2 + d^2), integrated in closed form along
+    // the ray: R^2 / h' * [atan((len - t0) / h') + atan(t0 / h')], with t0 the ray parameter
+    // closest to the lamp and h'^2 = h^2 + R^2 (h the lamp's distance from the ray). The beam
+    // cone and the water's extinction are taken at the closest point, which keeps it O(1).
+    vec3 to_light = u_light_pos[i] - u_eye;
+    float t0 = dot(to_light, dir);
+    float R = u_light_range[i];
+    float h2 = max(dot(to_light, to_light) - t0 * t0, 0.0) + R * R;
+    float h = sqrt(h2);
+    float integral = R * R / h * (atan((len - t0) / h) + atan(t0 / h));
+    float tc = clamp(t0, 0.0, len);
+    vec3 pc = u_eye + dir * tc;
+    vec3 from_light = pc - u_light_pos[i];
+    float dl = max(length(from_light), 1e-3);
+    float cone = smoothstep(u_light_cos_outer[i], u_light_cos_inner[i],
+                            dot(from_light / dl, u_light_dir[i]));
+    sum += u_light_colour[i] * cone * integral * exp(-u_extinction * (dl + tc));
   }
-  return sum * step_len * u_beam_scatter * 0.006;
+  return sum * u_beam_scatter * 0.004;
 }
 
 vec3 Fog(vec3 colour, vec3 p) {
   vec3 d = p - u_eye;
   float dist = length(d);
   vec3 transmittance = exp(-u_view_extinction * dist);
-  return colour * transmittance + WaterColour(d / max(dist, 1e-4)) * (1.0 - transmittance) +
-         BeamScatter(p);
+  return colour * transmittance + WaterColour(d / max(dist, 1e-4)) * (1.0 - transmittance);
 }
 
 vec4 Display(vec3 c) {
-  // Soft filmic shoulder, then sRGB-like gamma.
+  // Soft filmic shoulder, then a gamma of 2 (sqrt is far cheaper than pow under llvmpipe).
   c = c / (1.0 + 0.6 * c);
-  return vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  return vec4(sqrt(clamp(c, 0.0, 1.0)), 1.0);
 }
 )";
 
-constexpr const char* kMeshVertex = R"(#version 330 core
+// What varies slowly over a surface is computed per vertex and interpolated: the beams'
+// in-scattered light, the fog along the line of sight, and each lamp's falloff and absorption
+// along its path. Per pixel remain the beam cones, the normals and the highlights, which are
+// what make the floodlit patches crisp. (Under llvmpipe exp/atan per pixel cost most of a frame.)
+constexpr const char* kMeshVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
@@ -89,10 +100,26 @@ uniform mat4 u_normal_matrix;
 uniform mat4 u_view_projection;
 out vec3 v_position;
 out vec3 v_normal;
+out vec3 v_scatter;
+out vec3 v_fog_colour;
+out vec3 v_transmittance;
+out vec3 v_lamp[4];
 void main() {
   vec4 p = u_model * vec4(a_position, 1.0);
   v_position = p.xyz;
   v_normal = mat3(u_normal_matrix) * a_normal;
+  v_scatter = BeamScatter(p.xyz);
+  vec3 d = p.xyz - u_eye;
+  float dist = length(d);
+  v_transmittance = exp(-u_view_extinction * dist);
+  v_fog_colour = WaterColour(d / max(dist, 1e-4)) * (1.0 - v_transmittance);
+  for (int i = 0; i < 4; ++i) {
+    float dl = length(u_light_pos[i] - p.xyz);
+    float r = dl / u_light_range[i];
+    v_lamp[i] = i < u_light_count
+                    ? u_light_colour[i] / (1.0 + r * r) * exp(-u_extinction * dl)
+                    : vec3(0.0);
+  }
   gl_Position = u_view_projection * p;
 }
 )";
@@ -100,6 +127,10 @@ void main() {
 constexpr const char* kMeshFragment = R"(
 in vec3 v_position;
 in vec3 v_normal;
+in vec3 v_scatter;
+in vec3 v_fog_colour;
+in vec3 v_transmittance;
+in vec3 v_lamp[4];
 uniform vec3 u_albedo;
 uniform float u_specular;
 uniform float u_shininess;
@@ -115,36 +146,46 @@ void main() {
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
   for (int i = 0; i < u_light_count; ++i) {
-    vec3 l;
-    vec3 radiance = 2.5 * LightRadiance(i, v_position, l);
+    vec3 l = normalize(u_light_pos[i] - v_position);
+    float cone = smoothstep(u_light_cos_outer[i], u_light_cos_inner[i], dot(-l, u_light_dir[i]));
+    vec3 radiance = 2.5 * cone * v_lamp[i];
     diffuse += radiance * max(dot(n, l), 0.0);
-    vec3 h = normalize(l + v);
-    specular += radiance * u_specular * pow(max(dot(n, h), 0.0), u_shininess);
+    // Schlick's rational stand-in for pow(n.h, shininess): no exp/log per pixel.
+    float nh = max(dot(n, normalize(l + v)), 0.0);
+    specular += radiance * u_specular * nh / (u_shininess - u_shininess * nh + nh);
   }
   vec3 colour = u_albedo * (ambient + diffuse + u_emissive) + specular;
-  frag_colour = Display(Fog(colour, v_position));
+  frag_colour = Display(colour * v_transmittance + v_fog_colour + v_scatter);
 }
 )";
 
-constexpr const char* kBackgroundVertex = R"(#version 330 core
-out vec2 v_ndc;
+constexpr int kBackgroundColumns = 32;
+constexpr int kBackgroundRows = 18;
+constexpr const char* kBackgroundVertex = R"(
+uniform mat4 u_inverse_view_projection;
+uniform int u_columns;
+uniform int u_rows;
+out vec3 v_colour;
 void main() {
-  // One triangle covering the screen, at the far plane.
-  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
-  v_ndc = p;
-  gl_Position = vec4(p, 1.0, 1.0);
+  // Two triangles per cell, six vertices, numbered along rows of cells.
+  int cell = gl_VertexID / 6;
+  int corner = gl_VertexID - 6 * cell;
+  int dx = (corner == 1 || corner == 2 || corner == 4) ? 1 : 0;
+  int dy = (corner == 2 || corner == 4 || corner == 5) ? 1 : 0;
+  int column = cell - u_columns * (cell / u_columns) + dx;
+  int row = cell / u_columns + dy;
+  vec2 ndc = vec2(float(column) / float(u_columns), float(row) / float(u_rows)) * 2.0 - 1.0;
+  vec4 p = u_inverse_view_projection * vec4(ndc, 1.0, 1.0);
+  vec3 dir = normalize(p.xyz / p.w - u_eye);
+  v_colour = WaterColour(dir) + BeamScatter(u_eye + dir * 60.0);
+  gl_Position = vec4(ndc, 1.0, 1.0);
 }
 )";
 
 constexpr const char* kBackgroundFragment = R"(
-in vec2 v_ndc;
-uniform mat4 u_inverse_view_projection;
+in vec3 v_colour;
 out vec4 frag_colour;
-void main() {
-  vec4 p = u_inverse_view_projection * vec4(v_ndc, 1.0, 1.0);
-  vec3 dir = normalize(p.xyz / p.w - u_eye);
-  frag_colour = Display(WaterColour(dir) + BeamScatter(u_eye + dir * 40.0));
-}
+void main() { frag_colour = Display(v_colour); }
 )";
 
 constexpr const char* kLineVertex = R"(#version 330 core
@@ -176,7 +217,8 @@ void main() {
 }
 )";
 
-std::string FragmentSource(const char* body) {
+// A shader stage with the shared water functions in front of its body.
+std::string WaterShader(const char* body) {
   return std::string("#version 330 core\n") + kWaterGlsl + body;
 }
 
@@ -207,10 +249,11 @@ class RendererImpl {
  public:
   RendererImpl(GlProcLoader loader, int msaa_samples)
       : gl_(LoadGlApi(loader)), samples_(std::max(1, msaa_samples)) {
-    mesh_program_ = GlProgram(gl_, kMeshVertex, FragmentSource(kMeshFragment).c_str());
-    background_program_ =
-        GlProgram(gl_, kBackgroundVertex, FragmentSource(kBackgroundFragment).c_str());
-    line_program_ = GlProgram(gl_, kLineVertex, FragmentSource(kLineFragment).c_str());
+    mesh_program_ =
+        GlProgram(gl_, WaterShader(kMeshVertex).c_str(), WaterShader(kMeshFragment).c_str());
+    background_program_ = GlProgram(gl_, WaterShader(kBackgroundVertex).c_str(),
+                                    WaterShader(kBackgroundFragment).c_str());
+    line_program_ = GlProgram(gl_, kLineVertex, WaterShader(kLineFragment).c_str());
     gl_.GenVertexArrays(1, &empty_vao_);
     gl_.GenVertexArrays(1, &line_vao_);
     gl_.GenBuffers(1, &line_vbo_);
@@ -286,8 +329,10 @@ class RendererImpl {
     const Eigen::Matrix4f inverse = view_projection.inverse();
     gl_.UniformMatrix4fv(background_program_.Uniform("u_inverse_view_projection"), 1, GL_FALSE,
                          inverse.data());
+    gl_.Uniform1i(background_program_.Uniform("u_columns"), kBackgroundColumns);
+    gl_.Uniform1i(background_program_.Uniform("u_rows"), kBackgroundRows);
     gl_.BindVertexArray(empty_vao_);
-    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 6 * kBackgroundColumns * kBackgroundRows);
 
     DrawLinesAndSnow(scene, camera, options, view_projection, height);
 

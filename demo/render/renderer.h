@@ -43,9 +43,10 @@ class RendererImpl;
 class Renderer {
  public:
   /// @param loader the context's GetProcAddress.
-  /// @param msaa_samples multisample anti-aliasing samples (1 disables).
+  /// @param msaa_samples multisample anti-aliasing samples (1 disables). Under llvmpipe 4 samples
+  /// cost about three times the frame time of 1, so the headless default is 1.
   /// Throws std::runtime_error if a GL entry point is missing or a shader fails to compile.
-  Renderer(GlProcLoader loader, int msaa_samples = 4);
+  Renderer(GlProcLoader loader, int msaa_samples = 1);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

@@ -11,7 +11,7 @@
 namespace avalon {
 namespace {
 
-// Args: MSAA samples, overlay on (1) or off (0).
+// Args: MSAA samples, overlay on (1) or off (0), floodlight beams in the water on (1) or off (0).
 void BM_OsmesaFrame1280x720(benchmark::State& state) {
   constexpr int kWidth = 1280;
   constexpr int kHeight = 720;
@@ -27,10 +27,20 @@ void BM_OsmesaFrame1280x720(benchmark::State& state) {
   targets.X_W_submarine = scene.object(ids.submarine).X_WO;
   DrawOptions options;
   options.show_grid = true;
+  options.look.beam_scatter = state.range(2) != 0 ? options.look.beam_scatter : 0.0f;
   options.grid_centre_W = targets.X_W_dsrv.translation();
   InstrumentPanel panel;
   for (int i = 0; i < 200; ++i) panel.depth_history.Push(float(i));
   Frame frame;
+  // Warm up outside the timing: llvmpipe compiles each shader variant on first use.
+  for (int v = 0; v < kViewModeCount; ++v) {
+    renderer.Draw(scene, ComputeCamera(static_cast<ViewMode>(v), targets, OrbitState{}), options,
+                  kWidth, kHeight);
+    overlay.BeginFrame(kWidth, kHeight, 1.0 / 30.0);
+    overlay.Draw(panel, OverlayOptions{}, nullptr);
+    overlay.EndFrame();
+    context.ReadFrame(&frame);
+  }
   int view = 0;
   for (auto _ : state) {
     // Cycle the views so the figure is an average over them.
@@ -46,9 +56,10 @@ void BM_OsmesaFrame1280x720(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_OsmesaFrame1280x720)
-    ->Args({4, 1})
-    ->Args({1, 1})
-    ->Args({1, 0})
+    ->Args({4, 1, 1})
+    ->Args({1, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

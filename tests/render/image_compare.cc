@@ -25,8 +25,9 @@ std::vector<double> Luma(const Frame& f) {
 }  // namespace
 
 std::string ImageDifference::Describe() const {
-  char text[96];
-  std::snprintf(text, sizeof(text), "mean %.2f, p99 %.1f, SSIM %.4f", mean, p99, ssim);
+  char text[128];
+  std::snprintf(text, sizeof(text), "mean %.2f, p99 %.1f, max %.0f, SSIM %.4f", mean, p99, max,
+                ssim);
   return text;
 }
 
@@ -73,6 +74,7 @@ ImageDifference Compare(const Frame& a_full, const Frame& b_full, int factor) {
   }
   d.mean = total / (3.0 * double(per_pixel.size()));
   std::sort(per_pixel.begin(), per_pixel.end());
+  d.max = per_pixel.back();
   d.p99 = per_pixel[std::min(per_pixel.size() - 1, std::size_t(0.99 * double(per_pixel.size())))];
 
   // SSIM (Wang et al. 2004) on luma, non-overlapping 8×8 windows, constants for 8-bit range.

@@ -12,6 +12,7 @@ namespace avalon::testing {
 struct ImageDifference {
   double mean = 0;  ///< mean absolute difference over pixels and RGB channels [0, 255]
   double p99 = 0;   ///< 99th percentile of the per-pixel max-channel difference [0, 255]
+  double max = 0;   ///< largest per-pixel max-channel difference [0, 255]: small objects moved
   double ssim = 1;  ///< mean structural similarity of luma in 8×8 windows, 1 for identical
   std::string Describe() const;
 };

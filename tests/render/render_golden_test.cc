@@ -23,12 +23,18 @@ namespace {
 constexpr int kWidth = 320;
 constexpr int kHeight = 180;
 // Downsampling by 4 forgives edge rasterisation and llvmpipe's float differences; the thresholds
-// still catch a moved object, a lost light or a changed colour (RenderGolden.MetricTellsViewsApart
-// shows a different view fails them).
+// (on 0..255 values) are tight because the deep-water picture is dark and low in contrast, so
+// they still catch a moved vehicle or another view (RenderGolden.MetricTellsViewsApart and
+// RenderGolden.MetricNoticesTheDsrvMoved show that they fail then).
 constexpr int kFactor = 4;
-constexpr double kMaxMean = 3.0;
-constexpr double kMaxP99 = 24.0;
-constexpr double kMinSsim = 0.90;
+constexpr double kMaxMean = 1.2;
+constexpr double kMaxP99 = 10.0;
+constexpr double kMaxMax = 16.0;
+constexpr double kMinSsim = 0.97;
+
+bool Differs(const testing::ImageDifference& d) {
+  return d.mean > kMaxMean || d.p99 > kMaxP99 || d.max > kMaxMax || d.ssim < kMinSsim;
+}
 
 std::string GoldenPath(const std::string& name) {
   return std::string(AVALON_SOURCE_DIR) + "/tests/render/golden/" + name + ".png";
@@ -99,11 +105,12 @@ class RenderTest : public ::testing::Test {
     ASSERT_EQ(golden.width, frame.width);
     ASSERT_EQ(golden.height, frame.height);
     const testing::ImageDifference d = testing::Compare(frame, golden, kFactor);
-    if (d.mean > kMaxMean || d.p99 > kMaxP99 || d.ssim < kMinSsim) {
+    if (Differs(d)) {
       WritePng(::testing::TempDir() + "/" + name + "_actual.png", frame);
     }
     EXPECT_LE(d.mean, kMaxMean) << name << ": " << d.Describe();
     EXPECT_LE(d.p99, kMaxP99) << name << ": " << d.Describe();
+    EXPECT_LE(d.max, kMaxMax) << name << ": " << d.Describe();
     EXPECT_GE(d.ssim, kMinSsim) << name << ": " << d.Describe();
   }
 
@@ -156,7 +163,18 @@ TEST_F(RenderGolden, MetricTellsViewsApart) {
   // The tolerance is loose enough for rasteriser noise but not for a different picture.
   const testing::ImageDifference d =
       testing::Compare(RenderView(ViewMode::kChase), RenderView(ViewMode::kOrbit), kFactor);
-  EXPECT_TRUE(d.mean > kMaxMean || d.p99 > kMaxP99 || d.ssim < kMinSsim) << d.Describe();
+  EXPECT_TRUE(Differs(d)) << d.Describe();
+}
+
+TEST_F(RenderGolden, MetricNoticesTheDsrvMoved) {
+  const CameraPose camera = ComputeCamera(ViewMode::kSide, targets_, OrbitState{});
+  const Frame before = Render(scene_, camera, options_);
+  Eigen::Isometry3d moved = targets_.X_W_dsrv;
+  moved.translation() += Eigen::Vector3d(3.0, 0, -2.0);
+  PlaceDsrv(&scene_, ids_, moved);
+  const testing::ImageDifference d =
+      testing::Compare(before, Render(scene_, camera, options_), kFactor);
+  EXPECT_TRUE(Differs(d)) << d.Describe();
 }
 
 TEST_F(RenderInvariant, RenderingIsDeterministic) {
