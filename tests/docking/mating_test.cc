@@ -81,13 +81,14 @@ TEST(MatingMonitor, DewateringTakesTheSkirtVolumeOverThePumpRate) {
   MatingSettings s;
   MatingMonitor m(s);
   Simulate(&m, 0, 200.0, Resting(0, 0));
-  const double dewater = m.phase_time(MatingPhase::kSealed) - m.phase_time(MatingPhase::kDewatering);
+  const double dewater =
+      m.phase_time(MatingPhase::kSealed) - m.phase_time(MatingPhase::kDewatering);
   // The pressure lag takes about ln(1000) τ; then the level falls at Q_pump − Q_leak, with the
   // residual-gap leak from the orifice law.
   const double area = 2 * M_PI * s.skirt.rim_radius * s.skirt.residual_gap;
   const double leak = OrificeFlow(s.skirt.discharge_coefficient, area, kSea, kRho);
-  const double expected = std::log(1000.0) * s.skirt.pump_time_constant +
-                          s.skirt.volume / (s.skirt.pump_rate - leak);
+  const double expected =
+      std::log(1000.0) * s.skirt.pump_time_constant + s.skirt.volume / (s.skirt.pump_rate - leak);
   EXPECT_NEAR(dewater, expected, 0.5);
 }
 

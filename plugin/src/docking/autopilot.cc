@@ -59,11 +59,16 @@ Wrench ThrustAllocator::Achieved(const double* fractions) const {
 
 std::string_view GuidanceModeName(GuidanceMode mode) {
   switch (mode) {
-    case GuidanceMode::kOff: return "off";
-    case GuidanceMode::kHold: return "hold";
-    case GuidanceMode::kStation: return "station";
-    case GuidanceMode::kLanding: return "landing";
-    case GuidanceMode::kDepart: return "depart";
+    case GuidanceMode::kOff:
+      return "off";
+    case GuidanceMode::kHold:
+      return "hold";
+    case GuidanceMode::kStation:
+      return "station";
+    case GuidanceMode::kLanding:
+      return "landing";
+    case GuidanceMode::kDepart:
+      return "depart";
   }
   return "?";
 }
@@ -141,14 +146,19 @@ void Autopilot::StationControl(double dt, const AutopilotInputs& in, const Vecto
     reference_ned_ = p_ned;
     reference_valid_ = true;
   }
+  // It slows down towards the goal so that it can stop there: v ≤ √(2 a d).
   reference_ned_ += goal_velocity_ned * dt;
-  const Vector3 step = ClampNorm(goal_ned - reference_ned_, max_speed * dt);
+  const double distance = (goal_ned - reference_ned_).norm();
+  const double speed =
+      std::min(max_speed, std::sqrt(2.0 * settings_.reference_deceleration * distance));
+  const Vector3 step = ClampNorm(goal_ned - reference_ned_, speed * dt);
   reference_ned_ += step;
   const Vector3 v_ref = goal_velocity_ned + step / std::max(dt, 1e-9);
   // PID with critical damping: a = ωn² e + 2ζωn ė + ωn²/T_i ∫e, scaled by the vehicle's mass
   // (rigid body and added) along each body axis.
   const Vector3 e = reference_ned_ - p_ned;
-  integral_ += e * dt;
+  // Integrate only near the reference, so the transit does not wind the integrator up.
+  if (e.norm() < settings_.integral_zone) integral_ += e * dt;
   const double limit = settings_.integral_limit * settings_.integral_time;
   integral_ = integral_.cwiseMax(-limit).cwiseMin(limit);
   const Vector3 a_ned =
@@ -197,7 +207,8 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
         tau.moment.z() = in.mass_matrix(5, 5) * (wa * wa * e_psi - 2 * zeta * wa * s.nu(5));
       }
       // Pitch level (the hover thrusters), so depth changes do not tilt the vehicle.
-      tau.moment.y() = in.mass_matrix(4, 4) * (-wa * wa * s.attitude.pitch - 2 * zeta * wa * s.nu(4));
+      tau.moment.y() =
+          in.mass_matrix(4, 4) * (-wa * wa * s.attitude.pitch - 2 * zeta * wa * s.nu(4));
       if (hold_.hold_speed) {
         const double e_u = hold_.speed - s.nu_r(0);
         integral_.x() = std::clamp(integral_.x() + e_u * dt, -50.0, 50.0);

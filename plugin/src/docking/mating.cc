@@ -20,14 +20,22 @@ void Require(bool ok, const char* what) {
 
 std::string_view MatingPhaseName(MatingPhase phase) {
   switch (phase) {
-    case MatingPhase::kFree: return "FREE";
-    case MatingPhase::kContact: return "CONTACT";
-    case MatingPhase::kSeated: return "SEATED";
-    case MatingPhase::kDewatering: return "DEWATERING";
-    case MatingPhase::kSealed: return "SEALED";
-    case MatingPhase::kTransfer: return "TRANSFER";
-    case MatingPhase::kFlooding: return "FLOODING";
-    case MatingPhase::kReleased: return "RELEASED";
+    case MatingPhase::kFree:
+      return "FREE";
+    case MatingPhase::kContact:
+      return "CONTACT";
+    case MatingPhase::kSeated:
+      return "SEATED";
+    case MatingPhase::kDewatering:
+      return "DEWATERING";
+    case MatingPhase::kSealed:
+      return "SEALED";
+    case MatingPhase::kTransfer:
+      return "TRANSFER";
+    case MatingPhase::kFlooding:
+      return "FLOODING";
+    case MatingPhase::kReleased:
+      return "RELEASED";
   }
   return "?";
 }
@@ -195,7 +203,8 @@ void MatingMonitor::StepSeal(double dt, const MatingGeometry& g) {
     // The pump draws the pressure down with a first-order lag (exact discretisation).
     const double a = 1.0 - std::exp(-dt / s.pump_time_constant);
     seal_.pressure_difference += a * (dp_target - seal_.pressure_difference);
-    seal_.leak_rate = OrificeFlow(s.discharge_coefficient, gap_area, seal_.pressure_difference, rho);
+    seal_.leak_rate =
+        OrificeFlow(s.discharge_coefficient, gap_area, seal_.pressure_difference, rho);
     seal_.pump_rate = seal_.water_volume > 0 || seal_.leak_rate > 0
                           ? std::min(q_max, seal_.leak_rate + seal_.water_volume / dt)
                           : 0.0;
@@ -210,7 +219,8 @@ void MatingMonitor::StepSeal(double dt, const MatingGeometry& g) {
     // The flood valve and the leak let water back; ΔP stays until the air pocket is gone.
     seal_.flood_rate =
         OrificeFlow(s.discharge_coefficient, s.flood_valve_area, seal_.pressure_difference, rho);
-    seal_.leak_rate = OrificeFlow(s.discharge_coefficient, gap_area, seal_.pressure_difference, rho);
+    seal_.leak_rate =
+        OrificeFlow(s.discharge_coefficient, gap_area, seal_.pressure_difference, rho);
     seal_.water_volume += (seal_.flood_rate + seal_.leak_rate) * dt;
     if (seal_.water_volume >= s.volume) {
       seal_.water_volume = s.volume;
@@ -320,8 +330,8 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
         Enter(time, MatingPhase::kFlooding, "dewatering aborted by command");
       } else if (seal_.water_volume <= 0) {
         Enter(time, MatingPhase::kSealed,
-              "skirt dry after %.1f s: dP %.3g Pa holds %.3g N, leak %.3g m^3/s", time - phase_entered_,
-              seal_.pressure_difference, HoldDownForce(), seal_.leak_rate);
+              "skirt dry after %.1f s: dP %.3g Pa holds %.3g N, leak %.3g m^3/s",
+              time - phase_entered_, seal_.pressure_difference, HoldDownForce(), seal_.leak_rate);
       } else if (seal_.pressure_difference < 0.99 * sea) {
         if (stall_since_ < 0) stall_since_ = time;
         if (time - stall_since_ >= settings_.dewater_stall_time) {

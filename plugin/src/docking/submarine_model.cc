@@ -62,8 +62,7 @@ void SubmarineModel::Step(double dt) {
     EulerAngles euler{roll, pitch, x(3)};
     const Vector3 p_dot = RotationFromEuler(euler) * Vector3(x(4), 0, 0);
     State f;
-    f << p_dot, x(5) * std::cos(roll) / std::cos(pitch), (u_c - x(4)) * inv_t,
-        (r_c - x(5)) * inv_t;
+    f << p_dot, x(5) * std::cos(roll) / std::cos(pitch), (u_c - x(4)) * inv_t, (r_c - x(5)) * inv_t;
     return f;
   };
   State x;

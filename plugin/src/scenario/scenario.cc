@@ -1,0 +1,350 @@
+#include "avalon/scenario/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "avalon/error.h"
+#include "internal/config_reader.h"
+
+namespace avalon {
+namespace {
+
+using internal::ConfigDocument;
+using internal::ConfigTable;
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+double Positive(const ConfigTable& t, std::string_view key, double fallback) {
+  const double v = t.GetDouble(key, fallback);
+  if (!(v > 0)) t.Fail(key, "must be > 0");
+  return v;
+}
+
+double NonNegative(const ConfigTable& t, std::string_view key, double fallback) {
+  const double v = t.GetDouble(key, fallback);
+  if (!(v >= 0)) t.Fail(key, "must be >= 0");
+  return v;
+}
+
+double Angle(const ConfigTable& t, std::string_view key_deg, double fallback_rad) {
+  return t.GetDouble(key_deg, fallback_rad / kDegToRad) * kDegToRad;
+}
+
+EulerAngles Attitude(const ConfigTable& t, std::string_view key, const EulerAngles& fallback) {
+  const Vector3 deg =
+      t.GetVector3(key, Vector3(fallback.roll, fallback.pitch, fallback.yaw) / kDegToRad);
+  EulerAngles e{deg.x() * kDegToRad, deg.y() * kDegToRad, deg.z() * kDegToRad};
+  if (std::abs(e.pitch) >= 0.5 * M_PI) t.Fail(key, "pitch must be within (-90, 90) degrees");
+  return e;
+}
+
+Vector3 Unit(const ConfigTable& t, std::string_view key, const Vector3& fallback) {
+  const Vector3 v = t.GetVector3(key, fallback);
+  if (!(v.norm() > 1e-9)) t.Fail(key, "must not be the zero vector");
+  return v.normalized();
+}
+
+MatingPhase Phase(const ConfigTable& t, std::string_view key) {
+  const std::string name = t.GetString(key);
+  const std::optional<MatingPhase> phase = ParseMatingPhase(name);
+  if (!phase) {
+    t.Fail(key, "unknown phase '" + name +
+                    "' (FREE, CONTACT, SEATED, DEWATERING, SEALED, TRANSFER, FLOODING, RELEASED)");
+  }
+  return *phase;
+}
+
+void ReadSubmarine(const ConfigTable& t, SubmarineSpec* sub) {
+  sub->mode = t.GetString("mode", sub->mode);
+  if (sub->mode != "resting" && sub->mode != "moving") {
+    t.Fail("mode", "must be \"resting\" or \"moving\"");
+  }
+  sub->length = Positive(t, "length", sub->length);
+  sub->diameter = Positive(t, "diameter", sub->diameter);
+  if (sub->length <= sub->diameter) t.Fail("length", "must exceed the diameter");
+  sub->sail_size = t.GetVector3("sail_size", sub->sail_size);
+  if (!(sub->sail_size.minCoeff() >= 0)) t.Fail("sail_size", "must be >= 0");
+  sub->sail_position = t.GetVector3("sail_position", sub->sail_position);
+  sub->position_ned = t.GetVector3("position_ned", sub->position_ned);
+  sub->attitude.roll = Angle(t, "list_deg", 0);
+  sub->attitude.pitch = Angle(t, "trim_deg", 0);
+  sub->attitude.yaw = Angle(t, "heading_deg", 0);
+  if (std::abs(sub->attitude.roll) > 0.5 * M_PI) t.Fail("list_deg", "must be within [-90, 90]");
+  if (std::abs(sub->attitude.pitch) >= 0.25 * M_PI) t.Fail("trim_deg", "must be within (-45, 45)");
+  sub->model.time_constant = Positive(t, "time_constant", sub->model.time_constant);
+  sub->model.max_speed = NonNegative(t, "max_speed", sub->model.max_speed);
+  sub->model.max_yaw_rate = Angle(t, "max_yaw_rate_deg", sub->model.max_yaw_rate);
+  if (!(sub->model.max_yaw_rate >= 0)) t.Fail("max_yaw_rate_deg", "must be >= 0");
+  sub->speed = t.GetDouble("speed", sub->speed);
+  sub->yaw_rate = Angle(t, "yaw_rate_deg", sub->yaw_rate);
+  if (t.Has("seat")) {
+    sub->seats.clear();
+    for (const ConfigTable& s : t.GetTableArray("seat")) {
+      SeatSpec seat;
+      seat.name = s.GetString("name");
+      seat.position = s.GetVector3("position");
+      seat.radius = Positive(s, "radius", seat.radius);
+      for (const SeatSpec& other : sub->seats) {
+        if (other.name == seat.name) s.Fail("name", "seat '" + seat.name + "' given twice");
+      }
+      s.CheckNoUnknownKeys();
+      sub->seats.push_back(seat);
+    }
+    if (sub->seats.empty()) t.Fail("seat", "needs at least one seat");
+  } else {
+    t.MarkUsed("seat");
+  }
+  t.CheckNoUnknownKeys();
+}
+
+void ReadDsrv(const ConfigTable& t, const std::filesystem::path& directory, DsrvSpec* d) {
+  std::filesystem::path file = t.GetString("vehicle");
+  d->vehicle_file = file.is_absolute() || directory.empty() ? file : directory / file;
+  d->configuration = t.GetString("configuration", d->configuration);
+  d->position_ned = t.GetVector3("position_ned", d->position_ned);
+  d->attitude = Attitude(t, "attitude_deg", d->attitude);
+  d->velocity = t.GetVector3("velocity", d->velocity);
+  d->hull_length = Positive(t, "hull_length", d->hull_length);
+  d->hull_diameter = Positive(t, "hull_diameter", d->hull_diameter);
+  if (d->hull_length <= d->hull_diameter) t.Fail("hull_length", "must exceed hull_diameter");
+  d->hull_center = t.GetVector3("hull_center", d->hull_center);
+  d->rim_center = t.GetVector3("rim_center", d->rim_center);
+  d->rim_axis = Unit(t, "rim_axis", d->rim_axis);
+  const std::int64_t spheres = t.GetInt("rim_spheres", d->rim_spheres);
+  if (spheres < 3 || spheres > 64) t.Fail("rim_spheres", "must be in [3, 64]");
+  d->rim_spheres = int(spheres);
+  d->rim_sphere_radius = Positive(t, "rim_sphere_radius", d->rim_sphere_radius);
+  d->cabin = t.GetVector3("cabin", d->cabin);
+  d->ballast = t.GetVector3("ballast", d->ballast);
+  d->friction = NonNegative(t, "friction", d->friction);
+  t.CheckNoUnknownKeys();
+}
+
+void ReadMating(const ConfigTable& t, MatingSettings* m) {
+  if (std::optional<ConfigTable> s = t.FindTable("skirt")) {
+    SkirtSettings& k = m->skirt;
+    k.rim_radius = Positive(*s, "rim_radius", k.rim_radius);
+    k.volume = Positive(*s, "volume", k.volume);
+    k.pump_rate = Positive(*s, "pump_rate", k.pump_rate);
+    k.pump_time_constant = Positive(*s, "pump_time_constant", k.pump_time_constant);
+    k.discharge_coefficient = Positive(*s, "discharge_coefficient", k.discharge_coefficient);
+    if (k.discharge_coefficient > 1) s->Fail("discharge_coefficient", "must be <= 1");
+    k.gasket_compliance = NonNegative(*s, "gasket_compliance", k.gasket_compliance);
+    k.residual_gap = NonNegative(*s, "residual_gap", k.residual_gap);
+    k.flood_valve_area = Positive(*s, "flood_valve_area", k.flood_valve_area);
+    s->CheckNoUnknownKeys();
+  }
+  m->tilt_tolerance = Angle(t, "tilt_tolerance_deg", m->tilt_tolerance);
+  if (!(m->tilt_tolerance > 0)) t.Fail("tilt_tolerance_deg", "must be > 0");
+  m->offset_tolerance = Positive(t, "offset_tolerance", m->offset_tolerance);
+  m->seat_hold_time = NonNegative(t, "seat_hold_time", m->seat_hold_time);
+  m->contact_loss_time = NonNegative(t, "contact_loss_time", m->contact_loss_time);
+  m->hard_landing_speed = Positive(t, "hard_landing_speed", m->hard_landing_speed);
+  m->seat_timeout = Positive(t, "seat_timeout", m->seat_timeout);
+  m->dewater_stall_time = Positive(t, "dewater_stall_time", m->dewater_stall_time);
+  m->imposed_gap = NonNegative(t, "imposed_gap", m->imposed_gap);
+  m->seal_loss_fraction = Positive(t, "seal_loss_fraction", m->seal_loss_fraction);
+  if (m->seal_loss_fraction > 1) t.Fail("seal_loss_fraction", "must be <= 1");
+  m->automatic = t.GetBool("automatic", m->automatic);
+  m->hatch_time = NonNegative(t, "hatch_time", m->hatch_time);
+  const std::int64_t rescuees = t.GetInt("rescuees", m->rescuees);
+  if (rescuees < 0 || rescuees > 1000) t.Fail("rescuees", "must be in [0, 1000]");
+  m->rescuees = int(rescuees);
+  m->rescuee_mass = NonNegative(t, "rescuee_mass", m->rescuee_mass);
+  m->transfer_interval = Positive(t, "transfer_interval", m->transfer_interval);
+  m->clear_height = Positive(t, "clear_height", m->clear_height);
+  t.CheckNoUnknownKeys();
+}
+
+void ReadAutopilot(const ConfigTable& t, AutopilotSettings* a) {
+  a->position_bandwidth = Positive(t, "position_bandwidth", a->position_bandwidth);
+  a->attitude_bandwidth = Positive(t, "attitude_bandwidth", a->attitude_bandwidth);
+  a->damping_ratio = Positive(t, "damping_ratio", a->damping_ratio);
+  a->integral_time = Positive(t, "integral_time", a->integral_time);
+  a->integral_limit = NonNegative(t, "integral_limit", a->integral_limit);
+  a->integral_zone = Positive(t, "integral_zone", a->integral_zone);
+  a->reference_deceleration = Positive(t, "reference_deceleration", a->reference_deceleration);
+  a->speed_gain = Positive(t, "speed_gain", a->speed_gain);
+  a->transit_speed = Positive(t, "transit_speed", a->transit_speed);
+  a->standoff = Positive(t, "standoff", a->standoff);
+  a->capture_radius = Positive(t, "capture_radius", a->capture_radius);
+  a->capture_heading = Angle(t, "capture_heading_deg", a->capture_heading);
+  a->capture_attitude = Angle(t, "capture_attitude_deg", a->capture_attitude);
+  if (!(a->capture_heading > 0)) t.Fail("capture_heading_deg", "must be > 0");
+  if (!(a->capture_attitude > 0)) t.Fail("capture_attitude_deg", "must be > 0");
+  a->capture_time = NonNegative(t, "capture_time", a->capture_time);
+  a->descent_speed = Positive(t, "descent_speed", a->descent_speed);
+  a->press_force = NonNegative(t, "press_force", a->press_force);
+  a->ascent_speed = Positive(t, "ascent_speed", a->ascent_speed);
+  t.CheckNoUnknownKeys();
+}
+
+TimelineEntry ReadEntry(const ConfigTable& t, const SubmarineSpec& sub) {
+  TimelineEntry e;
+  e.time = NonNegative(t, "time", 0);
+  e.line = t.LineOf("time");
+  const std::string goal = t.Has("goal") ? t.GetString("goal") : std::string();
+  const std::string command = t.Has("command") ? t.GetString("command") : std::string();
+  if (goal.empty() == command.empty()) {
+    t.FailTable("each timeline entry needs exactly one of `goal` or `command`");
+  }
+  if (!goal.empty()) {
+    if (goal == "off") {
+      e.kind = TimelineEntry::Kind::kGoalOff;
+    } else if (goal == "hold") {
+      e.kind = TimelineEntry::Kind::kGoalHold;
+      HoldGoal& h = e.hold;
+      const bool depth = t.Has("depth"), altitude = t.Has("altitude");
+      if (depth && altitude) t.Fail("altitude", "give depth or altitude, not both");
+      h.vertical = depth      ? VerticalReference::kDepth
+                   : altitude ? VerticalReference::kAltitude
+                              : VerticalReference::kNone;
+      h.depth = t.GetDouble("depth", 0);
+      h.altitude = t.GetDouble("altitude", 0);
+      h.hold_heading = t.Has("heading_deg");
+      h.heading = Angle(t, "heading_deg", 0);
+      h.hold_speed = t.Has("speed");
+      h.speed = t.GetDouble("speed", 0);
+    } else if (goal == "station") {
+      e.kind = TimelineEntry::Kind::kGoalStation;
+      e.position_ned = t.GetVector3("position_ned");
+      e.heading = Angle(t, "heading_deg", 0);
+    } else if (goal == "land") {
+      e.kind = TimelineEntry::Kind::kGoalLand;
+      e.seat = t.GetString("seat", sub.seats.front().name);
+      const bool known = std::any_of(sub.seats.begin(), sub.seats.end(),
+                                     [&](const SeatSpec& s) { return s.name == e.seat; });
+      if (!known) t.Fail("seat", "the submarine has no seat '" + e.seat + "'");
+    } else if (goal == "depart") {
+      e.kind = TimelineEntry::Kind::kGoalDepart;
+    } else {
+      t.Fail("goal", "unknown goal '" + goal + "' (off, hold, station, land, depart)");
+    }
+  } else if (command == "thruster") {
+    e.kind = TimelineEntry::Kind::kThruster;
+    e.name = t.GetString("name");
+    e.value = t.GetDouble("value");
+    if (std::abs(e.value) > 1) t.Fail("value", "must be in [-1, 1]");
+  } else if (command == "trim") {
+    e.kind = TimelineEntry::Kind::kTrim;
+    e.name = t.GetString("name");
+    e.value = t.GetDouble("value");
+    if (e.value < 0 || e.value > 1) t.Fail("value", "must be in [0, 1]");
+  } else if (command == "mating") {
+    e.kind = TimelineEntry::Kind::kMating;
+    e.action = t.GetString("action");
+    if (e.action != "dewater" && e.action != "transfer" && e.action != "flood") {
+      t.Fail("action", "unknown mating action '" + e.action + "' (dewater, transfer, flood)");
+    }
+  } else if (command == "current") {
+    e.kind = TimelineEntry::Kind::kCurrent;
+    e.velocity_ned = t.GetVector3("velocity_ned");
+  } else if (command == "submarine") {
+    e.kind = TimelineEntry::Kind::kSubmarine;
+    if (sub.mode != "moving") t.Fail("command", "the submarine is not \"moving\"");
+    e.speed = t.GetDouble("speed");
+    e.yaw_rate = Angle(t, "yaw_rate_deg", 0);
+  } else {
+    t.Fail("command",
+           "unknown command '" + command + "' (thruster, trim, mating, current, submarine)");
+  }
+  t.CheckNoUnknownKeys();
+  return e;
+}
+
+void ReadCriteria(const ConfigTable& t, ScenarioCriteria* c) {
+  if (t.Has("reach")) c->reach = Phase(t, "reach");
+  c->within = Positive(t, "within", c->within);
+  if (t.Has("avoid")) c->avoid = Phase(t, "avoid");
+  if (t.Has("hard_landing")) c->hard_landing = t.GetBool("hard_landing");
+  if (t.Has("mating_failure")) c->mating_failure = t.GetBool("mating_failure");
+  c->failure_contains = t.GetString("failure_contains", "");
+  if (t.Has("lift_clear")) c->lift_clear = t.GetBool("lift_clear");
+  if (t.Has("min_clearance")) c->min_clearance = t.GetDouble("min_clearance");
+  if (t.Has("hull_contact")) c->contact = t.GetBool("hull_contact");
+  if (t.Has("max_rescuees_left")) c->max_rescuees_short = NonNegative(t, "max_rescuees_left", 0);
+  t.CheckNoUnknownKeys();
+}
+
+Scenario Read(const ConfigDocument& doc, const std::filesystem::path& directory) {
+  Scenario s;
+  s.source = doc.source();
+  const ConfigTable root(doc.root(), doc, "");
+  s.name = root.GetString("name");
+  s.description = root.GetString("description", "");
+  s.duration = Positive(root, "duration", s.duration);
+  if (s.duration > 1e6) root.Fail("duration", "must be <= 1e6 s");
+  const std::int64_t rate = root.GetInt("substeps_per_second", s.substeps_per_second);
+  if (rate < 10 || rate > 10000) root.Fail("substeps_per_second", "must be in [10, 10000]");
+  s.substeps_per_second = int(rate);
+  s.telemetry_interval = NonNegative(root, "telemetry_interval", s.telemetry_interval);
+
+  if (std::optional<ConfigTable> t = root.FindTable("seabed")) {
+    s.seabed_depth = Positive(*t, "depth", s.seabed_depth);
+    s.seabed_friction = NonNegative(*t, "friction", s.seabed_friction);
+    t->CheckNoUnknownKeys();
+  }
+  if (std::optional<ConfigTable> t = root.FindTable("water")) {
+    s.water.density = Positive(*t, "density", s.water.density);
+    t->CheckNoUnknownKeys();
+  }
+  if (std::optional<ConfigTable> t = root.FindTable("current")) {
+    s.water.current.velocity_ned = t->GetVector3("velocity_ned", Vector3::Zero());
+    if (std::optional<ConfigTable> v = t->FindTable("variation")) {
+      CurrentVariation& cv = s.water.current.variation;
+      cv.enabled = true;
+      cv.time_constant = Positive(*v, "time_constant", cv.time_constant);
+      cv.sigma_ned = v->GetVector3("sigma_ned", cv.sigma_ned);
+      if (!(cv.sigma_ned.minCoeff() >= 0)) v->Fail("sigma_ned", "must be >= 0");
+      const std::int64_t seed = v->GetInt("seed", 1);
+      if (seed < 0) v->Fail("seed", "must be >= 0");
+      cv.seed = std::uint64_t(seed);
+      v->CheckNoUnknownKeys();
+    }
+    t->CheckNoUnknownKeys();
+  }
+  if (std::optional<ConfigTable> t = root.FindTable("submarine")) ReadSubmarine(*t, &s.submarine);
+  ReadDsrv(root.GetTable("dsrv"), directory, &s.dsrv);
+  if (std::optional<ConfigTable> t = root.FindTable("mating")) ReadMating(*t, &s.mating);
+  if (std::optional<ConfigTable> t = root.FindTable("autopilot")) ReadAutopilot(*t, &s.autopilot);
+  for (const SeatSpec& seat : s.submarine.seats) {
+    if (seat.radius <= s.mating.skirt.rim_radius) {
+      throw ConfigError(s.source, 0, "submarine.seat",
+                        "seat '" + seat.name + "' is smaller than the skirt rim");
+    }
+  }
+  if (root.Has("timeline")) {
+    for (const ConfigTable& t : root.GetTableArray("timeline")) {
+      s.timeline.push_back(ReadEntry(t, s.submarine));
+    }
+  } else {
+    root.MarkUsed("timeline");
+  }
+  std::stable_sort(s.timeline.begin(), s.timeline.end(),
+                   [](const TimelineEntry& a, const TimelineEntry& b) { return a.time < b.time; });
+  if (std::optional<ConfigTable> t = root.FindTable("criteria")) ReadCriteria(*t, &s.criteria);
+  root.CheckNoUnknownKeys();
+  return s;
+}
+
+}  // namespace
+
+std::optional<MatingPhase> ParseMatingPhase(std::string_view name) {
+  for (int i = 0; i < kMatingPhaseCount; ++i) {
+    if (MatingPhaseName(MatingPhase(i)) == name) return MatingPhase(i);
+  }
+  return std::nullopt;
+}
+
+Scenario LoadScenario(const std::filesystem::path& path) {
+  const ConfigDocument doc = ConfigDocument::FromFile(path);
+  return Read(doc, doc.directory());
+}
+
+Scenario ParseScenario(std::string_view toml_text, std::string_view source_name,
+                       const std::filesystem::path& directory) {
+  const ConfigDocument doc = ConfigDocument::FromString(toml_text, source_name);
+  return Read(doc, directory);
+}
+
+}  // namespace avalon
