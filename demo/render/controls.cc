@@ -1,5 +1,6 @@
 #include "render/controls.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -206,6 +207,52 @@ void GamepadMapper::Update(const GamepadSnapshot& snapshot, double dt,
     }
   }
   previous_buttons_ = snapshot.buttons;
+}
+
+bool ApplyUiCommand(OperatorCommand command, UiState* state) {
+  switch (command) {
+    case C::kViewNext:
+      state->view = NextView(state->view);
+      return true;
+    case C::kViewTop:
+      state->view = ViewMode::kTop;
+      return true;
+    case C::kViewSide:
+      state->view = ViewMode::kSide;
+      return true;
+    case C::kViewDsrv:
+      state->view = ViewMode::kDsrv;
+      return true;
+    case C::kViewChase:
+      state->view = ViewMode::kChase;
+      return true;
+    case C::kViewOrbit:
+      state->view = ViewMode::kOrbit;
+      return true;
+    case C::kGridToggle:
+      state->grid = !state->grid;
+      return true;
+    case C::kHelpToggle:
+      state->help = !state->help;
+      return true;
+    case C::kInstrumentsToggle:
+      state->instruments = !state->instruments;
+      return true;
+    case C::kPauseToggle:
+      state->paused = !state->paused;
+      return true;
+    case C::kTimeScaleUp:
+      state->time_scale = std::min(state->time_scale * 2.0, 64.0);
+      return true;
+    case C::kTimeScaleDown:
+      state->time_scale = std::max(state->time_scale * 0.5, 1.0 / 16.0);
+      return true;
+    case C::kQuit:
+      state->quit = true;
+      return true;
+    default:
+      return false;
+  }
 }
 
 std::string ControlsMarkdownTable() {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "render/camera.h"
+
 namespace avalon {
 
 /// What the operator asked for. Thruster commands toggle: the first press runs the thruster in
@@ -107,6 +109,22 @@ class GamepadMapper {
   std::array<double, 2 * kGamepadAxisCount> held_time_{};  // per axis direction; < 0 idle
   bool first_ = true;
 };
+
+/// The display side of the app's state: what the commands that do not reach the vehicles change.
+struct UiState {
+  ViewMode view = ViewMode::kChase;
+  bool grid = false;        ///< the reference grid
+  bool help = false;        ///< the controls help overlay
+  bool instruments = true;  ///< the instrument panel
+  bool paused = false;
+  double time_scale = 1.0;  ///< simulated seconds per wall-clock second, in [1/16, 64]
+  bool quit = false;
+};
+
+/// Applies a display command (views, grid, help, instruments, pause, time scale, quit) and returns
+/// true; returns false, changing nothing, for commands meant for the simulation (propulsor,
+/// rudder, stern plane, thrusters, ballast, current, autopilot, submarine).
+bool ApplyUiCommand(OperatorCommand command, UiState* state);
 
 /// The controls as a Markdown table (for the README and docs/demo.md).
 std::string ControlsMarkdownTable();

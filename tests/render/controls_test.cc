@@ -179,3 +179,32 @@ TEST(Controls, MarkdownTableListsEveryBinding) {
 
 }  // namespace
 }  // namespace avalon
+
+namespace avalon {
+namespace {
+
+TEST(Controls, DisplayCommandsChangeTheUiAndVehicleCommandsDoNot) {
+  UiState ui;
+  EXPECT_TRUE(ApplyUiCommand(OperatorCommand::kViewTop, &ui));
+  EXPECT_EQ(ui.view, ViewMode::kTop);
+  EXPECT_TRUE(ApplyUiCommand(OperatorCommand::kViewNext, &ui));
+  EXPECT_EQ(ui.view, ViewMode::kSide);
+  EXPECT_TRUE(ApplyUiCommand(OperatorCommand::kGridToggle, &ui));
+  EXPECT_TRUE(ui.grid);
+  for (int i = 0; i < 20; ++i) ApplyUiCommand(OperatorCommand::kTimeScaleUp, &ui);
+  EXPECT_EQ(ui.time_scale, 64.0);
+  EXPECT_TRUE(ApplyUiCommand(OperatorCommand::kQuit, &ui));
+  EXPECT_TRUE(ui.quit);
+  // Every Table 4 vehicle command goes to the simulation untouched.
+  const UiState before = ui;
+  for (OperatorCommand c : {OperatorCommand::kPropulsorRpmUp, OperatorCommand::kForwardVerticalUp,
+                            OperatorCommand::kBallastPumpToggle, OperatorCommand::kSeaValveToggle,
+                            OperatorCommand::kCurrentToggle, OperatorCommand::kAutopilotToggle}) {
+    EXPECT_FALSE(ApplyUiCommand(c, &ui)) << OperatorCommandName(c);
+  }
+  EXPECT_EQ(ui.view, before.view);
+  EXPECT_EQ(ui.grid, before.grid);
+}
+
+}  // namespace
+}  // namespace avalon
