@@ -3,3 +3,4 @@
 add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(manoeuvre)
+add_subdirectory(app)

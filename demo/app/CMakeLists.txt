@@ -1,0 +1,1 @@
+# avalon-demo: the docking demo (headless video by default, a window when there is a display).
