@@ -9,6 +9,7 @@ if(AVALON_BUILD_TESTS)
   avalon_add_test(avalon_geometry_tests
     SOURCES
       collision_shapes_test.cc
+      floating_test.cc
       mass_properties_test.cc
       mesh_hull_test.cc
       triangle_mesh_test.cc
