@@ -1,10 +1,13 @@
 // avalon-render-preview: renders the docking scene in every view to PNGs, offscreen (OSMesa), with
 // the instrument overlay, to check the look without the simulation.
 //   avalon-render-preview [--out DIR] [--width W] [--height H] [--meshes DIR] [--grid]
+//                         [--orbit-video FILE]   (.mp4 or .gif: a 6 s orbit around the DSRV)
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <iostream>
 #include <string>
 
 #include "render/camera.h"
@@ -12,7 +15,9 @@
 #include "render/image_io.h"
 #include "render/offscreen.h"
 #include "render/overlay.h"
+#include "render/progress_bar.h"
 #include "render/renderer.h"
+#include "render/video_writer.h"
 
 namespace {
 
@@ -49,6 +54,7 @@ int main(int argc, char** argv) {
   int width = 1280;
   int height = 720;
   bool grid = false;
+  std::string orbit_video;
   for (int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
     if (std::strcmp(argv[i], "--out") == 0 && has_value) {
@@ -59,11 +65,14 @@ int main(int argc, char** argv) {
       width = std::atoi(argv[++i]);
     } else if (std::strcmp(argv[i], "--height") == 0 && has_value) {
       height = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--orbit-video") == 0 && has_value) {
+      orbit_video = argv[++i];
     } else if (std::strcmp(argv[i], "--grid") == 0) {
       grid = true;
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--out DIR] [--width W] [--height H] [--meshes DIR] [--grid]\n",
+                   "usage: %s [--out DIR] [--width W] [--height H] [--meshes DIR] [--grid] "
+                   "[--orbit-video FILE]\n",
                    argv[0]);
       return 2;
     }
@@ -101,6 +110,30 @@ int main(int argc, char** argv) {
       const std::string path = out_dir + "/preview_" + avalon::ViewModeName(view) + ".png";
       avalon::WritePng(path, frame);
       std::printf("%s\n", path.c_str());
+    }
+    if (!orbit_video.empty()) {
+      constexpr double kFps = 15.0;
+      constexpr int kFrames = 90;
+      avalon::VideoWriter video(orbit_video, width, height, kFps);
+      avalon::ProgressBar progress(kFrames, std::cerr);
+      avalon::OrbitState orbit;
+      panel.view_name = "orbit";
+      for (int i = 0; i < kFrames; ++i) {
+        orbit.azimuth = 2.4 + 2.0 * M_PI * i / kFrames;
+        options.time = i / kFps;
+        panel.sim_time = 42.0 + i / kFps;
+        renderer.Draw(scene, avalon::ComputeCamera(avalon::ViewMode::kOrbit, targets, orbit),
+                      options, width, height);
+        overlay.BeginFrame(width, height, 1.0 / kFps);
+        overlay.Draw(panel, avalon::OverlayOptions{}, nullptr);
+        overlay.EndFrame();
+        context.ReadFrame(&frame);
+        video.Write(frame);
+        progress.Update(i + 1, 0.0);
+      }
+      video.Close();
+      progress.Finish(0.0);
+      std::printf("%s\n", video.output().c_str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "avalon-render-preview: %s\n", e.what());
