@@ -39,6 +39,7 @@ if(AVALON_BUILD_TESTS)
   avalon_add_test(avalon_core_tests SOURCES
     added_mass_test.cc
     coefficients_test.cc
+    dsrv_convergence_test.cc
     frames_test.cc
     hydrodynamics_action_test.cc
     physics_validation_test.cc
@@ -56,3 +57,11 @@ if(AVALON_BUILD_TESTS)
 endif()
 
 avalon_add_benchmark(avalon_core_benchmarks benchmarks/hydrodynamics_benchmark.cc)
+
+# The house style is clang-format (Debian's version 14); CI runs this with the tests.
+find_program(AVALON_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(AVALON_BUILD_TESTS AND AVALON_CLANG_FORMAT)
+  add_test(NAME Style.SourcesAreClangFormatted
+    COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${AVALON_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
+endif()

@@ -90,7 +90,9 @@ TEST(CoefficientNames, DotDerivativesGoToTheAddedMassMatrix) {
 TEST(CoefficientNames, PrimeSystemScalesWithTheRightPowerOfLength) {
   // Gertler & Hagen (1967): X'u̇ ½ρL³, Y'ṙ ½ρL⁴, N'ṙ ½ρL⁵, Y'uv ½ρL², N'ur ½ρL⁴, N'uudr ½ρL³.
   const double rho = 1000, L = 2;
-  auto k = [&](const char* name) { return DimensionalizePrime(Parse(name), 1.0, rho, L) / (0.5 * rho); };
+  auto k = [&](const char* name) {
+    return DimensionalizePrime(Parse(name), 1.0, rho, L) / (0.5 * rho);
+  };
   EXPECT_DOUBLE_EQ(k("Xudot"), 8);
   EXPECT_DOUBLE_EQ(k("Yrdot"), 16);
   EXPECT_DOUBLE_EQ(k("Nrdot"), 32);

@@ -7,7 +7,8 @@ namespace {
 
 TEST(BodyAxes, FrdIsTheSnameFrameAndFluFlipsYAndZ) {
   EXPECT_TRUE(RotationFromBodyAxes("FRD").isApprox(Matrix3::Identity()));
-  EXPECT_TRUE(RotationFromBodyAxes("FLU").isApprox(Vector3(1, -1, -1).asDiagonal().toDenseMatrix()));
+  EXPECT_TRUE(
+      RotationFromBodyAxes("FLU").isApprox(Vector3(1, -1, -1).asDiagonal().toDenseMatrix()));
   // A mesh whose x points to starboard and y forward, z up: S's forward axis is B's y.
   const Matrix3 R_BS = RotationFromBodyAxes("RFU");
   EXPECT_TRUE((R_BS * Vector3::UnitX()).isApprox(Vector3::UnitY()));

@@ -45,7 +45,8 @@ class NedSpring final : public Effector {
 std::vector<double> UpwardCrossings(const std::vector<double>& t, const std::vector<double>& x) {
   std::vector<double> out;
   for (size_t i = 1; i < x.size(); ++i) {
-    if (x[i - 1] < 0 && x[i] >= 0) out.push_back(t[i - 1] + (t[i] - t[i - 1]) * -x[i - 1] / (x[i] - x[i - 1]));
+    if (x[i - 1] < 0 && x[i] >= 0)
+      out.push_back(t[i - 1] + (t[i] - t[i - 1]) * -x[i - 1] / (x[i] - x[i - 1]));
   }
   return out;
 }
@@ -119,7 +120,8 @@ TEST_P(AddedMassOscillation, PeriodIncludesTheAddedMass) {
   EXPECT_NEAR(MeanPeriod(crossings), expected, 0.005 * expected);
 }
 
-INSTANTIATE_TEST_SUITE_P(MassRatios, AddedMassOscillation, ::testing::Values(0.1, 0.5, 1.0, 2.0, 5.0, 10.0));
+INSTANTIATE_TEST_SUITE_P(MassRatios, AddedMassOscillation,
+                         ::testing::Values(0.1, 0.5, 1.0, 2.0, 5.0, 10.0));
 
 TEST(Hydrostatics, RollPeriodIsTheMetacentricPendulum) {
   // T = 2π √((I_xx + A_44) / (W · BG)) at small angles; the added mass is stated about the CG so
@@ -130,7 +132,8 @@ TEST(Hydrostatics, RollPeriodIsTheMetacentricPendulum) {
   TestWorld world;
   auto& action = world.AddVehicle(model, Vector3(0, 0, 30), {2.0 * kPi / 180, 0, 0});
   const double W = model.mass.mass * kG;
-  const double expected = 2 * kPi * std::sqrt((model.mass.inertia(0, 0) + model.added_mass.matrix(3, 3)) / (W * bg));
+  const double expected =
+      2 * kPi * std::sqrt((model.mass.inertia(0, 0) + model.added_mass.matrix(3, 3)) / (W * bg));
   std::vector<double> t, x;
   const double dt = 1.0 / 240.0;
   for (int i = 0; i < int(5 * expected / dt); ++i) {
@@ -177,7 +180,8 @@ TEST(AddedMass, MunkMomentOfASpheroidAtAYawAngle) {
   world.Run(1.0 / 1000.0, 1.0 / 1000.0);
   const double m_disp = kRho * 4.0 / 3.0 * kPi * (L / 2) * (D / 2) * (D / 2);
   const double expected = (0.059121 - 0.894261) * m_disp * u * v;
-  EXPECT_NEAR(action.wrenches().added_mass_coriolis.moment.z(), expected, 0.01 * std::abs(expected));
+  EXPECT_NEAR(action.wrenches().added_mass_coriolis.moment.z(), expected,
+              0.01 * std::abs(expected));
   EXPECT_LT(expected, 0.0);  // positive v (flow from starboard) gives a moment to port: unstable
 }
 
@@ -205,8 +209,8 @@ TEST(Energy, KineticEnergyNeverIncreasesWithoutDampingOrActuators) {
 }
 
 TEST(Current, CarriesANeutralBodyWithTheWater) {
-  // Released at rest in a 0.5 m/s current, the sphere meets the water at u_r = −0.5 m/s, and quadratic
-  // drag brings it to the water's speed as u_r(t) = u_r0 / (1 + k |u_r0| t / (m + m_a)).
+  // Released at rest in a 0.5 m/s current, the sphere meets the water at u_r = −0.5 m/s, and
+  // quadratic drag brings it to the water's speed as u_r(t) = u_r0 / (1 + k |u_r0| t / (m + m_a)).
   WaterSettings water;
   water.current.velocity_ned = Vector3(0.5, 0.0, 0.0);
   TestWorld world({}, water);
@@ -313,9 +317,9 @@ TEST(Frames, NedTrajectoryIsTheSameInZUpYUpAndRotatedWorlds) {
   const Sample z_up = RunManoeuvre(m, {WorldFrame::Up::kZ, 0.0}, 10.0, h, 1);
   // Tolerances: float rounding of positions near 40 m and of velocities, over 2400 substeps.
   const double tol = kSinglePrecision ? 2e-3 : 1e-8;
-  for (const WorldFrame frame : {WorldFrame{WorldFrame::Up::kY, 0.0},
-                                 WorldFrame{WorldFrame::Up::kZ, kPi / 6},
-                                 WorldFrame{WorldFrame::Up::kY, kPi / 6}}) {
+  for (const WorldFrame frame :
+       {WorldFrame{WorldFrame::Up::kY, 0.0}, WorldFrame{WorldFrame::Up::kZ, kPi / 6},
+        WorldFrame{WorldFrame::Up::kY, kPi / 6}}) {
     const Sample s = RunManoeuvre(m, frame, 10.0, h, 1);
     EXPECT_NEAR((s.position_ned - z_up.position_ned).norm(), 0.0, tol);
     EXPECT_NEAR(s.attitude.roll, z_up.attitude.roll, tol);

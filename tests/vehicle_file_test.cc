@@ -27,7 +27,8 @@ displaced_volume = 0.1
 std::string With(const std::string& extra) { return std::string(kMinimal) + extra; }
 
 // Expects ParseVehicleModel to fail with a message naming the line and field.
-void ExpectError(const std::string& text, int line, const std::string& field, const std::string& words) {
+void ExpectError(const std::string& text, int line, const std::string& field,
+                 const std::string& words) {
   try {
     ParseVehicleModel(text, "bad.toml");
     ADD_FAILURE() << "no error for:\n" << text;
@@ -62,7 +63,8 @@ Nvdot = 1.93
 Mqdot = -4.88
 Nrdot = -4.88
 Kpdot = -0.0704
-)"), "remus.toml");
+)"),
+                                           "remus.toml");
   EXPECT_EQ(m.terms.size(), 2u);
   EXPECT_DOUBLE_EQ(m.added_mass.matrix(0, 0), 0.93);   // M_A = −X_u̇
   EXPECT_DOUBLE_EQ(m.added_mass.matrix(1, 5), -1.93);  // M_A(v, r) = −Y_ṙ
@@ -84,7 +86,8 @@ TEST(VehicleFile, ScalesPrimeCoefficients) {
 length = 2.0
 density = 1000.0
 Yuv = -0.1
-)"), "prime.toml");
+)"),
+                                           "prime.toml");
   ASSERT_EQ(m.terms.size(), 1u);
   EXPECT_DOUBLE_EQ(m.terms[0].coefficient, -0.1 * 0.5 * 1000.0 * 4.0);
 }
@@ -121,8 +124,9 @@ TEST(VehicleFile, RejectsNonPositiveMassAndVolume) {
 TEST(VehicleFile, RejectsAnAsymmetricOrIndefiniteAddedMass) {
   ExpectError(With("[coefficients]\nYrdot = 1.93\n"), 12, "added_mass", "symmetric");
   ExpectError(With("[coefficients]\nXudot = 50.0\n"), 12, "added_mass", "positive semi-definite");
-  ExpectError(With("[added_mass]\nshape = \"sphere\"\nradius = 0.3\n[coefficients]\nXudot = -1.0\n"),
-              12, "added_mass", "given twice");
+  ExpectError(
+      With("[added_mass]\nshape = \"sphere\"\nradius = 0.3\n[coefficients]\nXudot = -1.0\n"), 12,
+      "added_mass", "given twice");
 }
 
 TEST(VehicleFile, RejectsAnImpossibleInertia) {

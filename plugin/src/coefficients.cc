@@ -9,34 +9,52 @@ namespace {
 
 int OutputIndex(char c) {
   switch (std::toupper(static_cast<unsigned char>(c))) {
-    case 'X': return kSurge;
-    case 'Y': return kSway;
-    case 'Z': return kHeave;
-    case 'K': return kRoll;
-    case 'M': return kPitch;
-    case 'N': return kYaw;
-    default: return -1;
+    case 'X':
+      return kSurge;
+    case 'Y':
+      return kSway;
+    case 'Z':
+      return kHeave;
+    case 'K':
+      return kRoll;
+    case 'M':
+      return kPitch;
+    case 'N':
+      return kYaw;
+    default:
+      return -1;
   }
 }
 
 int VelocityIndex(char c) {
   switch (c) {
-    case 'u': return 0;
-    case 'v': return 1;
-    case 'w': return 2;
-    case 'p': return 3;
-    case 'q': return 4;
-    case 'r': return 5;
-    default: return -1;
+    case 'u':
+      return 0;
+    case 'v':
+      return 1;
+    case 'w':
+      return 2;
+    case 'p':
+      return 3;
+    case 'q':
+      return 4;
+    case 'r':
+      return 5;
+    default:
+      return -1;
   }
 }
 
 int ControlIndex(char c) {
   switch (c) {
-    case 'r': return kRudder;
-    case 's': return kSternPlane;
-    case 'b': return kBowPlane;
-    default: return -1;
+    case 'r':
+      return kRudder;
+    case 's':
+      return kSternPlane;
+    case 'b':
+      return kBowPlane;
+    default:
+      return -1;
   }
 }
 
@@ -44,13 +62,18 @@ int ControlIndex(char c) {
 // same plane is a drag term v|v|, any other repeated velocity a signed product (coefficients.h).
 bool SamePlane(int output, int velocity) {
   switch (output) {
-    case kSurge: return velocity == 0;
+    case kSurge:
+      return velocity == 0;
     case kSway:
-    case kYaw: return velocity == 1 || velocity == 5;
+    case kYaw:
+      return velocity == 1 || velocity == 5;
     case kHeave:
-    case kPitch: return velocity == 2 || velocity == 4;
-    case kRoll: return velocity == 3;
-    default: return false;
+    case kPitch:
+      return velocity == 2 || velocity == 4;
+    case kRoll:
+      return velocity == 3;
+    default:
+      return false;
   }
 }
 
@@ -103,7 +126,8 @@ bool ParseCoefficientName(std::string_view name, ParsedCoefficient* parsed, std:
   if (rest.size() == 4 && (rest.compare(1, 3, "dot") == 0 || rest.compare(0, 3, "dot") == 0)) {
     const char v = rest.compare(1, 3, "dot") == 0 ? rest[0] : rest[3];
     const int velocity = VelocityIndex(v);
-    if (velocity < 0) return Fail(error, "'" + std::string(1, v) + "' is not a velocity (u v w p q r)");
+    if (velocity < 0)
+      return Fail(error, "'" + std::string(1, v) + "' is not a velocity (u v w p q r)");
     parsed->kind = ParsedCoefficient::Kind::kAddedMass;
     parsed->added_row = output;
     parsed->added_col = velocity;
@@ -121,7 +145,8 @@ bool ParseCoefficientName(std::string_view name, ParsedCoefficient* parsed, std:
   for (size_t i = 0; i < rest.size();) {
     bool ok = true;
     if (rest[i] == '|') {
-      const int velocity = i + 2 < rest.size() && rest[i + 2] == '|' ? VelocityIndex(rest[i + 1]) : -1;
+      const int velocity =
+          i + 2 < rest.size() && rest[i + 2] == '|' ? VelocityIndex(rest[i + 1]) : -1;
       if (velocity < 0) return Fail(error, "'|' must enclose one velocity, as in |u|");
       ok = add({TermFactor::Kind::kAbsVelocity, std::uint8_t(velocity)});
       ++velocities;
@@ -133,7 +158,8 @@ bool ParseCoefficientName(std::string_view name, ParsedCoefficient* parsed, std:
       i += 4;
     } else if (rest[i] == 'd') {
       const int control = i + 1 < rest.size() ? ControlIndex(rest[i + 1]) : -1;
-      if (control < 0) return Fail(error, "controls are dr (rudder), ds (stern plane), db (bow plane)");
+      if (control < 0)
+        return Fail(error, "controls are dr (rudder), ds (stern plane), db (bow plane)");
       ok = add({TermFactor::Kind::kControl, std::uint8_t(control)});
       ++controls;
       i += 2;
@@ -173,7 +199,8 @@ bool ParseCoefficientName(std::string_view name, ParsedCoefficient* parsed, std:
     if (term.factor_count + implicit_count > HydroTerm::kMaxFactors) {
       return Fail(error, "too many factors with the implicit forward speed");
     }
-    for (int i = term.factor_count - 1; i >= 0; --i) term.factors[i + implicit_count] = term.factors[i];
+    for (int i = term.factor_count - 1; i >= 0; --i)
+      term.factors[i + implicit_count] = term.factors[i];
     for (int i = 0; i < implicit_count; ++i) term.factors[i] = implicit[i];
     term.factor_count = std::uint8_t(term.factor_count + implicit_count);
     velocities += implicit_count;

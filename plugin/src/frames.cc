@@ -17,12 +17,24 @@ Matrix3 RotationFromBodyAxes(std::string_view axes) {
   for (int i = 0; i < 3; ++i) {
     Vector3 axis_S = Vector3::Zero();
     switch (axes[i]) {
-      case 'F': axis_S = Vector3::UnitX(); break;
-      case 'A': axis_S = -Vector3::UnitX(); break;
-      case 'R': axis_S = Vector3::UnitY(); break;
-      case 'L': axis_S = -Vector3::UnitY(); break;
-      case 'D': axis_S = Vector3::UnitZ(); break;
-      case 'U': axis_S = -Vector3::UnitZ(); break;
+      case 'F':
+        axis_S = Vector3::UnitX();
+        break;
+      case 'A':
+        axis_S = -Vector3::UnitX();
+        break;
+      case 'R':
+        axis_S = Vector3::UnitY();
+        break;
+      case 'L':
+        axis_S = -Vector3::UnitY();
+        break;
+      case 'D':
+        axis_S = Vector3::UnitZ();
+        break;
+      case 'U':
+        axis_S = -Vector3::UnitZ();
+        break;
       default:
         throw std::invalid_argument("body axes '" + std::string(axes) + "': '" +
                                     std::string(1, axes[i]) + "' is not one of F A R L D U");
@@ -37,7 +49,8 @@ Matrix3 RotationFromBodyAxes(std::string_view axes) {
 }
 
 Matrix3 RotationFromEuler(const EulerAngles& e) {
-  return (Eigen::AngleAxisd(e.yaw, Vector3::UnitZ()) * Eigen::AngleAxisd(e.pitch, Vector3::UnitY()) *
+  return (Eigen::AngleAxisd(e.yaw, Vector3::UnitZ()) *
+          Eigen::AngleAxisd(e.pitch, Vector3::UnitY()) *
           Eigen::AngleAxisd(e.roll, Vector3::UnitX()))
       .toRotationMatrix();
 }
@@ -54,7 +67,8 @@ EulerAngles EulerFromRotation(const Matrix3& R) {
 NedFrame::NedFrame(const Vector3& gravity_W, const Vector3& east_hint_W, const Vector3& origin_W)
     : origin_W_(origin_W) {
   const double g = gravity_W.norm();
-  if (!(g > 0) || !std::isfinite(g)) throw std::invalid_argument("gravity must be non-zero and finite");
+  if (!(g > 0) || !std::isfinite(g))
+    throw std::invalid_argument("gravity must be non-zero and finite");
   const Vector3 down = gravity_W / g;
   const Vector3 east_horizontal = east_hint_W - east_hint_W.dot(down) * down;
   if (!(east_horizontal.norm() > 1e-9 * std::max(1.0, east_hint_W.norm()))) {

@@ -11,7 +11,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-SphereHull::SphereHull(double radius, const Vector3& center_B) : radius_(radius), center_B_(center_B) {
+SphereHull::SphereHull(double radius, const Vector3& center_B)
+    : radius_(radius), center_B_(center_B) {
   if (!(radius > 0) || !std::isfinite(radius) || !center_B.allFinite()) {
     throw std::invalid_argument("sphere hull: radius must be positive and the centre finite");
   }

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
-#include <Eigen/LU>
 #include <LinearMath/btIDebugDraw.h>
+#include <Eigen/LU>
 
 #include "avalon/added_mass.h"
 #include "avalon/frames.h"
@@ -33,7 +33,8 @@ int ChooseImplicitFactor(const HydroTerm& term) {
     const TermFactor& f = term.factors[i];
     if (f.kind != TermFactor::Kind::kVelocity) continue;
     for (int j = 0; j < term.factor_count; ++j) {
-      if (term.factors[j].kind == TermFactor::Kind::kAbsVelocity && term.factors[j].index == f.index) {
+      if (term.factors[j].kind == TermFactor::Kind::kAbsVelocity &&
+          term.factors[j].index == f.index) {
         return i;
       }
     }
@@ -44,13 +45,20 @@ int ChooseImplicitFactor(const HydroTerm& term) {
 double AbsorbedTranslationalAddedMass(const Matrix6& M_A, AddedMassAbsorption absorption) {
   const Vector3 d = M_A.diagonal().head<3>();
   switch (absorption) {
-    case AddedMassAbsorption::kNone: return 0.0;
-    case AddedMassAbsorption::kMinimum: return d.minCoeff();
-    case AddedMassAbsorption::kMean: return d.mean();
-    case AddedMassAbsorption::kMaximum: return d.maxCoeff();
-    case AddedMassAbsorption::kSurge: return d[0];
-    case AddedMassAbsorption::kSway: return d[1];
-    case AddedMassAbsorption::kHeave: return d[2];
+    case AddedMassAbsorption::kNone:
+      return 0.0;
+    case AddedMassAbsorption::kMinimum:
+      return d.minCoeff();
+    case AddedMassAbsorption::kMean:
+      return d.mean();
+    case AddedMassAbsorption::kMaximum:
+      return d.maxCoeff();
+    case AddedMassAbsorption::kSurge:
+      return d[0];
+    case AddedMassAbsorption::kSway:
+      return d[1];
+    case AddedMassAbsorption::kHeave:
+      return d[2];
   }
   return 0.0;
 }
@@ -103,14 +111,14 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
   p_BoO_B_ = model_.p_BoO_B();
 
   // What Bullet holds, about its origin (the nominal CG): the dry mass plus the absorbed part of
-  // the translational added mass, and the diagonal of the rigid-body plus added inertia in B's axes.
-  // Only contacts see these; free motion is integrated here with the full matrix.
+  // the translational added mass, and the diagonal of the rigid-body plus added inertia in B's
+  // axes. Only contacts see these; free motion is integrated here with the full matrix.
   const Vector3& r_g = model_.mass.center_of_gravity;
   const Matrix6 added_mass_G = TransportAddedMass(added_mass_O_, -r_g);
   bullet_mass_ =
       model_.mass.mass + AbsorbedTranslationalAddedMass(added_mass_G, model_.added_mass.absorption);
-  const Matrix3 I_G_B =
-      model_.R_BS * (model_.mass.inertia + added_mass_G.block<3, 3>(3, 3)) * model_.R_BS.transpose();
+  const Matrix3 I_G_B = model_.R_BS * (model_.mass.inertia + added_mass_G.block<3, 3>(3, 3)) *
+                        model_.R_BS.transpose();
   bullet_inertia_B_ = I_G_B.diagonal();
   body_->setMassProps(btScalar(bullet_mass_), ToBullet(bullet_inertia_B_));
   body_->updateInertiaTensor();
@@ -118,15 +126,16 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
   // Take over gravity (applied here with the dry mass), damping, the gyroscopic term and sleeping.
   saved_flags_ = body_->getFlags();
   body_->setFlags((saved_flags_ | BT_DISABLE_WORLD_GRAVITY) &
-                  ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                  ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT |
+                    BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
                     BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));
   body_->setGravity(btVector3(0, 0, 0));
   body_->setDamping(0, 0);
   body_->setActivationState(DISABLE_DEACTIVATION);
 
-  hull_ = std::make_unique<SubmergedHull>(
-      model_.hydrostatics.displaced_volume,
-      model_.R_BS * (model_.hydrostatics.center_of_buoyancy - r_g));
+  hull_ =
+      std::make_unique<SubmergedHull>(model_.hydrostatics.displaced_volume,
+                                      model_.R_BS * (model_.hydrostatics.center_of_buoyancy - r_g));
 
   implicit_factor_.reserve(model_.terms.size());
   for (const HydroTerm& term : model_.terms) implicit_factor_.push_back(ChooseImplicitFactor(term));
@@ -152,7 +161,8 @@ HydrodynamicsAction::~HydrodynamicsAction() {
 
 void HydrodynamicsAction::SetHull(std::unique_ptr<Hull> hull) {
   if (!hull) throw std::invalid_argument("HydrodynamicsAction::SetHull: hull is null");
-  if (!(hull->volume() > 0)) throw std::invalid_argument("HydrodynamicsAction::SetHull: hull volume must be positive");
+  if (!(hull->volume() > 0))
+    throw std::invalid_argument("HydrodynamicsAction::SetHull: hull volume must be positive");
   hull_ = std::move(hull);
   RefreshState();
 }
@@ -306,9 +316,15 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
       if (i == implicit) continue;
       const TermFactor& f = term.factors[i];
       switch (f.kind) {
-        case TermFactor::Kind::kVelocity: product *= nu_r[f.index]; break;
-        case TermFactor::Kind::kAbsVelocity: product *= std::abs(nu_r[f.index]); break;
-        case TermFactor::Kind::kControl: product *= controls_[f.index]; break;
+        case TermFactor::Kind::kVelocity:
+          product *= nu_r[f.index];
+          break;
+        case TermFactor::Kind::kAbsVelocity:
+          product *= std::abs(nu_r[f.index]);
+          break;
+        case TermFactor::Kind::kControl:
+          product *= controls_[f.index];
+          break;
       }
     }
     if (implicit >= 0) {
@@ -378,7 +394,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   wrenches_.contact = out.contact_wrench;
 
   // Back to Bullet. Bullet will next rotate the body by exp(dt S(ω)); express the new body-frame
-  // velocity with that orientation so the next substep reads back exactly ν_r⁺ (docs/integration.md).
+  // velocity with that orientation so the next substep reads back exactly ν_r⁺
+  // (docs/integration.md).
   const Vector3 w_next_W = s.R_WS * nu_r_next.tail<3>();
   const Matrix3 R_WS_next = RotationFromAngularVelocity(w_next_W, dt) * s.R_WS;
   const Matrix3 R_WB_next = R_WS_next * model_.R_BS.transpose();

@@ -69,7 +69,8 @@ Matrix6 ReadAddedMassShape(const ConfigTable& t, double density) {
       if (!(axes.minCoeff() > 0)) t.Fail("semi_axes", "must be positive");
       return EllipsoidAddedMass(axes.x(), axes.y(), axes.z(), density);
     }
-    if (shape == "cylinder") return CylinderAddedMass(positive("length"), positive("diameter"), density);
+    if (shape == "cylinder")
+      return CylinderAddedMass(positive("length"), positive("diameter"), density);
   } catch (const std::invalid_argument& e) {
     t.Fail("shape", e.what());
   }
@@ -140,7 +141,8 @@ void ReadCrossFlow(const ConfigTable& t, VehicleModel* model) {
     line = root.LineOf(section);
     if (dot != std::string::npos) {
       if (const toml::table* table = root.document().root()[section].as_table()) {
-        if (const toml::node* node = table->get(field.substr(dot + 1))) line = int(node->source().begin.line);
+        if (const toml::node* node = table->get(field.substr(dot + 1)))
+          line = int(node->source().begin.line);
       }
     }
   }
@@ -200,9 +202,11 @@ VehicleModel ParseVehicleModelDocument(const ConfigDocument& doc) {
         *c, {"length", "density"},
         [&](const ParsedCoefficient& parsed, const std::string& key, double v) {
           if (parsed.kind == ParsedCoefficient::Kind::kTerm && parsed.velocity_factors != 2) {
-            c->Fail(key, "a prime-system force term must be quadratic in velocity (two velocity "
-                         "factors, e.g. Yuv, Yuudr); write " + std::to_string(parsed.velocity_factors) +
-                         "-velocity terms in [coefficients]");
+            c->Fail(key,
+                    "a prime-system force term must be quadratic in velocity (two velocity "
+                    "factors, e.g. Yuv, Yuudr); write " +
+                        std::to_string(parsed.velocity_factors) +
+                        "-velocity terms in [coefficients]");
           }
           return DimensionalizePrime(parsed, v, density, length);
         },
@@ -219,8 +223,9 @@ VehicleModel ParseVehicleModelDocument(const ConfigDocument& doc) {
     const bool has_shape = t->Has("shape");
     if (has_matrix && has_shape) t->FailTable("give either matrix or shape, not both");
     if ((has_matrix || has_shape) && any_derivative) {
-      t->FailTable("added mass is given twice: here and as derivatives (Xudot, ...) in the "
-                   "coefficients");
+      t->FailTable(
+          "added mass is given twice: here and as derivatives (Xudot, ...) in the "
+          "coefficients");
     }
     if (has_matrix) {
       am.matrix = t->GetMatrix("matrix", 6, 6);

@@ -35,11 +35,14 @@ Matrix6 VehicleModel::AddedMassAtOrigin() const {
 }
 
 void ValidateVehicleModel(const VehicleModel& model) {
-  if (!(model.mass.mass > 0) || !std::isfinite(model.mass.mass)) Invalid("mass.mass", "must be positive");
-  if (!model.mass.center_of_gravity.allFinite()) Invalid("mass.center_of_gravity", "must be finite");
+  if (!(model.mass.mass > 0) || !std::isfinite(model.mass.mass))
+    Invalid("mass.mass", "must be positive");
+  if (!model.mass.center_of_gravity.allFinite())
+    Invalid("mass.center_of_gravity", "must be finite");
   const Matrix3& I = model.mass.inertia;
   if (!I.allFinite()) Invalid("mass.inertia", "must be finite");
-  if ((I - I.transpose()).norm() > 1e-9 * std::max(1.0, I.norm())) Invalid("mass.inertia", "must be symmetric");
+  if ((I - I.transpose()).norm() > 1e-9 * std::max(1.0, I.norm()))
+    Invalid("mass.inertia", "must be symmetric");
   {
     Eigen::SelfAdjointEigenSolver<Matrix3> eig(I);
     if (!(eig.eigenvalues().minCoeff() > 0)) Invalid("mass.inertia", "must be positive definite");
@@ -49,10 +52,12 @@ void ValidateVehicleModel(const VehicleModel& model) {
       Invalid("mass.inertia", "principal moments violate I1 + I2 >= I3 (no real body has them)");
     }
   }
-  if (!(model.hydrostatics.displaced_volume > 0) || !std::isfinite(model.hydrostatics.displaced_volume)) {
+  if (!(model.hydrostatics.displaced_volume > 0) ||
+      !std::isfinite(model.hydrostatics.displaced_volume)) {
     Invalid("hydrostatics.displaced_volume", "must be positive");
   }
-  if (!model.hydrostatics.center_of_buoyancy.allFinite()) Invalid("hydrostatics.center_of_buoyancy", "must be finite");
+  if (!model.hydrostatics.center_of_buoyancy.allFinite())
+    Invalid("hydrostatics.center_of_buoyancy", "must be finite");
   const Matrix6& A = model.added_mass.matrix;
   if (!A.allFinite()) Invalid("added_mass", "must be finite");
   if ((A - A.transpose()).norm() > 1e-6 * std::max(1.0, A.norm())) {
@@ -67,7 +72,8 @@ void ValidateVehicleModel(const VehicleModel& model) {
   const Matrix6 M = model.RigidBodyMassMatrix() + model.AddedMassAtOrigin();
   {
     Eigen::SelfAdjointEigenSolver<Matrix6> eig(0.5 * (M + M.transpose()));
-    if (!(eig.eigenvalues().minCoeff() > 0)) Invalid("added_mass", "M_RB + M_A must be positive definite");
+    if (!(eig.eigenvalues().minCoeff() > 0))
+      Invalid("added_mass", "M_RB + M_A must be positive definite");
   }
   if (!model.R_BS.allFinite() || std::abs(model.R_BS.determinant() - 1) > 1e-9 ||
       !(model.R_BS * model.R_BS.transpose()).isApprox(Matrix3::Identity(), 1e-9)) {
@@ -81,11 +87,14 @@ void ValidateVehicleModel(const VehicleModel& model) {
     const CrossFlowStation& s = stations[i];
     if (!std::isfinite(s.x) || !(s.breadth >= 0) || !(s.height >= 0) || !std::isfinite(s.breadth) ||
         !std::isfinite(s.height)) {
-      Invalid("cross_flow.stations[" + std::to_string(i) + "]", "needs finite x and breadth, height >= 0");
+      Invalid("cross_flow.stations[" + std::to_string(i) + "]",
+              "needs finite x and breadth, height >= 0");
     }
-    if (i > 0 && !(s.x > stations[i - 1].x)) Invalid("cross_flow.stations", "x must increase strictly");
+    if (i > 0 && !(s.x > stations[i - 1].x))
+      Invalid("cross_flow.stations", "x must increase strictly");
   }
-  if (!stations.empty() && stations.size() < 2) Invalid("cross_flow.stations", "needs at least two stations");
+  if (!stations.empty() && stations.size() < 2)
+    Invalid("cross_flow.stations", "needs at least two stations");
   if (!(model.cross_flow.drag_coefficient_y >= 0) || !(model.cross_flow.drag_coefficient_z >= 0)) {
     Invalid("cross_flow", "drag coefficients must be non-negative");
   }

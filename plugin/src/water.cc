@@ -7,7 +7,8 @@ namespace avalon {
 namespace {
 
 void ValidateCurrent(const CurrentSettings& current) {
-  if (!current.velocity_ned.allFinite()) throw std::invalid_argument("current velocity must be finite");
+  if (!current.velocity_ned.allFinite())
+    throw std::invalid_argument("current velocity must be finite");
   for (size_t i = 0; i < current.profile.size(); ++i) {
     const CurrentLayer& layer = current.profile[i];
     if (!std::isfinite(layer.depth) || !layer.velocity_ned.allFinite()) {

@@ -26,9 +26,9 @@ VehicleModel BenchmarkVehicle() {
   model.added_mass.matrix = ProlateSpheroidAddedMass(1.6, 0.19, 1025.0);
   model.added_mass.matrix(1, 5) = model.added_mass.matrix(5, 1) = 1.93;
   model.added_mass.matrix(2, 4) = model.added_mass.matrix(4, 2) = -1.93;
-  for (const char* name : {"Xu|u|", "Yv|v|", "Zw|w|", "Kp|p|", "Mq|q|", "Nr|r|", "Yuv", "Zuw",
-                           "Muw", "Nuv", "Yur", "Zuq", "Muq", "Nur", "Yuudr", "Zuuds", "Muuds",
-                           "Nuudr"}) {
+  for (const char* name :
+       {"Xu|u|", "Yv|v|", "Zw|w|", "Kp|p|", "Mq|q|", "Nr|r|", "Yuv", "Zuw", "Muw", "Nuv", "Yur",
+        "Zuq", "Muq", "Nur", "Yuudr", "Zuuds", "Muuds", "Nuudr"}) {
     ParsedCoefficient p;
     std::string error;
     ParseCoefficientName(name, &p, &error);

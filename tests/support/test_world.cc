@@ -59,8 +59,8 @@ HydrodynamicsAction& TestWorld::AddVehicle(const VehicleModel& model, const Vect
   shapes_.push_back(std::make_unique<btSphereShape>(btScalar(collision_radius)));
   motion_states_.push_back(std::make_unique<btDefaultMotionState>(X_WB));
   btVector3 inertia(1, 1, 1);
-  btRigidBody::btRigidBodyConstructionInfo info(btScalar(model.mass.mass), motion_states_.back().get(),
-                                                shapes_.back().get(), inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(
+      btScalar(model.mass.mass), motion_states_.back().get(), shapes_.back().get(), inertia);
   bodies_.push_back(std::make_unique<btRigidBody>(info));
   btRigidBody* body = bodies_.back().get();
   world_->addRigidBody(body);

@@ -26,7 +26,8 @@ Matrix6 ProlateSpheroidAddedMass(double length, double diameter, double density)
 /// cylinder's volume (an approximation, stated in docs/added_mass.md); none in roll.
 Matrix6 CylinderAddedMass(double length, double diameter, double density);
 
-/// M_A about point O given it about point P, p_OP from O (Fossen 2011 §3.3): Hᵀ M H, H = [I S(p_OP)ᵀ; 0 I].
+/// M_A about point O given it about point P, p_OP from O (Fossen 2011 §3.3): Hᵀ M H, H = [I
+/// S(p_OP)ᵀ; 0 I].
 Matrix6 TransportAddedMass(const Matrix6& M_P, const Vector3& p_OP);
 
 }  // namespace avalon

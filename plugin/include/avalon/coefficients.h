@@ -56,8 +56,8 @@ struct HydroTerm {
 struct ParsedCoefficient {
   enum class Kind { kTerm, kAddedMass };
   Kind kind = Kind::kTerm;
-  HydroTerm term;        ///< for kTerm (coefficient left at 1 × any implicit sign)
-  int added_row = 0;     ///< for kAddedMass: M_A(row, col) = -coefficient
+  HydroTerm term;     ///< for kTerm (coefficient left at 1 × any implicit sign)
+  int added_row = 0;  ///< for kAddedMass: M_A(row, col) = -coefficient
   int added_col = 0;
   /// Number of angular-rate factors, counting "dot" velocities; used for prime-system scaling.
   int angular_factors = 0;

@@ -17,8 +17,8 @@ class Water;
 
 /// What an effector sees during one substep.
 struct EffectorContext {
-  double dt = 0;                 ///< substep [s]
-  const VehicleState& state;     ///< at the start of the substep
+  double dt = 0;              ///< substep [s]
+  const VehicleState& state;  ///< at the start of the substep
   const Water& water;
 
   /// Velocity of the water relative to a body point (the flow that point meets) [m/s], S:
@@ -64,7 +64,8 @@ class Effector {
 /// A mass the vehicle carries, settable at run time (people taken aboard, a dropped weight).
 class Payload final : public Effector {
  public:
-  explicit Payload(std::string_view name, double mass = 0, const Vector3& position = Vector3::Zero());
+  explicit Payload(std::string_view name, double mass = 0,
+                   const Vector3& position = Vector3::Zero());
   void Set(double mass, const Vector3& position);
   double mass() const { return mass_; }
   const Vector3& position() const { return position_; }

@@ -7,7 +7,8 @@
 namespace avalon {
 
 /// Bad input in a file. what() reads "file:line: field: message" so a user can go straight to it;
-/// line is 0 when the problem is not tied to one line (a missing field, a file that cannot be read).
+/// line is 0 when the problem is not tied to one line (a missing field, a file that cannot be
+/// read).
 class ConfigError : public std::runtime_error {
  public:
   ConfigError(std::string file, int line, std::string field, const std::string& message);

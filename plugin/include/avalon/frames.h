@@ -8,17 +8,17 @@
 //   B  the Bullet body frame of the btRigidBody: origin at the body's centre of mass, axes fixed
 //      to the body. A vehicle file declares how B's axes point relative to S ("FLU": B's x is
 //      forward, y is to port, z is up), and B's origin is the vehicle's nominal centre of gravity.
-// Monogram notation (Drake): R_AB rotates vectors expressed in B into A; p_AoBo_A is the position of
-// B's origin from A's origin, expressed in A; X_AB is the pose of B in A.
+// Monogram notation (Drake): R_AB rotates vectors expressed in B into A; p_AoBo_A is the position
+// of B's origin from A's origin, expressed in A; X_AB is the pose of B in A.
 #pragma once
 
 #include <string_view>
 
-#include <Eigen/Geometry>
 #include <LinearMath/btMatrix3x3.h>
 #include <LinearMath/btQuaternion.h>
 #include <LinearMath/btTransform.h>
 #include <LinearMath/btVector3.h>
+#include <Eigen/Geometry>
 
 #include "avalon/types.h"
 
@@ -26,7 +26,9 @@ namespace avalon {
 
 /// Conversions between Bullet and Eigen; Avalon computes in double whatever btScalar is.
 inline Vector3 ToEigen(const btVector3& v) { return {double(v.x()), double(v.y()), double(v.z())}; }
-inline btVector3 ToBullet(const Vector3& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
+inline btVector3 ToBullet(const Vector3& v) {
+  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
+}
 inline Matrix3 ToEigen(const btMatrix3x3& m) {
   Matrix3 r;
   for (int i = 0; i < 3; ++i)
@@ -66,7 +68,7 @@ class NedFrame {
   /// Throws std::invalid_argument for zero gravity or a vertical east hint.
   NedFrame(const Vector3& gravity_W, const Vector3& east_hint_W, const Vector3& origin_W);
 
-  const Matrix3& R_WN() const { return R_WN_; }     ///< columns: north, east, down in W
+  const Matrix3& R_WN() const { return R_WN_; }  ///< columns: north, east, down in W
   const Vector3& origin_W() const { return origin_W_; }
   Vector3 down_W() const { return R_WN_.col(2); }
 

@@ -10,8 +10,8 @@ namespace avalon {
 class Water;
 
 struct SubmergedVolume {
-  double volume = 0;                          ///< [m^3], >= 0
-  Vector3 centroid_B = Vector3::Zero();       ///< centre of buoyancy [m], B; meaningless if volume 0
+  double volume = 0;                     ///< [m^3], >= 0
+  Vector3 centroid_B = Vector3::Zero();  ///< centre of buoyancy [m], B; meaningless if volume 0
 };
 
 class Hull {

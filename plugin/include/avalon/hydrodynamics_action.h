@@ -131,10 +131,10 @@ class HydrodynamicsAction : public btActionInterface {
   double controls_[kControlSlots] = {};
 
   // Constant after construction.
-  Matrix6 added_mass_O_;        ///< M_A about O
-  Vector3 p_BoO_B_;             ///< O in the body frame
-  double bullet_mass_;          ///< what Bullet holds
-  Vector3 bullet_inertia_B_;    ///< diagonal inertia Bullet holds, about its origin
+  Matrix6 added_mass_O_;                 ///< M_A about O
+  Vector3 p_BoO_B_;                      ///< O in the body frame
+  double bullet_mass_;                   ///< what Bullet holds
+  Vector3 bullet_inertia_B_;             ///< diagonal inertia Bullet holds, about its origin
   std::vector<double> station_weights_;  ///< trapezoid weights of the cross-flow stations
   std::vector<int> implicit_factor_;     ///< per term: factor kept implicit, or -1
 
@@ -142,7 +142,7 @@ class HydrodynamicsAction : public btActionInterface {
   VehicleState state_;
   WrenchBreakdown wrenches_;
   Matrix6 mass_matrix_;
-  Matrix3 inertia_O_;           ///< rigid-body inertia about O with payloads, S
+  Matrix3 inertia_O_;  ///< rigid-body inertia about O with payloads, S
   int saved_flags_ = 0;
   // The velocity this action last gave the body, in double, and what Bullet stored of it. When
   // Bullet's velocity is still exactly what was stored (no contact, no user change), the action

@@ -91,8 +91,8 @@ class AttachedVehicle {
   VehicleRoles roles_;
 };
 
-/// Creates the HydrodynamicsAction for the body, adds the effectors in the vehicle's order (by kind:
-/// thrusters, propulsors, fins, planes, ballast, trim; each kind in file order) and binds the
+/// Creates the HydrodynamicsAction for the body, adds the effectors in the vehicle's order (by
+/// kind: thrusters, propulsors, fins, planes, ballast, trim; each kind in file order) and binds the
 /// coefficient-form planes to it. The caller adds action() to the world (after the water).
 /// Throws what HydrodynamicsAction throws.
 AttachedVehicle AttachVehicle(Vehicle vehicle, btRigidBody* body, const Water& water,

@@ -15,14 +15,14 @@
 namespace avalon {
 
 struct MassProperties {
-  double mass = 0;                                ///< dry mass [kg], > 0 (payloads add to it)
-  Vector3 center_of_gravity = Vector3::Zero();    ///< r_OG [m], S
-  Matrix3 inertia = Matrix3::Zero();              ///< about the CG, S axes [kg·m^2], SPD
+  double mass = 0;                              ///< dry mass [kg], > 0 (payloads add to it)
+  Vector3 center_of_gravity = Vector3::Zero();  ///< r_OG [m], S
+  Matrix3 inertia = Matrix3::Zero();            ///< about the CG, S axes [kg·m^2], SPD
 };
 
 struct Hydrostatics {
-  double displaced_volume = 0;                    ///< fully submerged volume ∇ [m^3], > 0
-  Vector3 center_of_buoyancy = Vector3::Zero();   ///< r_OB when fully submerged [m], S
+  double displaced_volume = 0;                   ///< fully submerged volume ∇ [m^3], > 0
+  Vector3 center_of_buoyancy = Vector3::Zero();  ///< r_OB when fully submerged [m], S
 };
 
 /// Which part of the translational added mass is folded into Bullet's own (scalar) mass.
@@ -35,7 +35,7 @@ struct AddedMass {
   /// M_A [kg, kg·m, kg·m^2], symmetric positive semi-definite, about `reference_point`, S axes,
   /// ordered [u v w p q r]. Positive: M_A = -[X_u̇ X_v̇ ...; ...].
   Matrix6 matrix = Matrix6::Zero();
-  Vector3 reference_point = Vector3::Zero();      ///< from O [m], S
+  Vector3 reference_point = Vector3::Zero();  ///< from O [m], S
   /// Add the added-mass Coriolis-centripetal term C_A(ν_r)ν_r (Fossen 2011 eq. 6.43; it carries the
   /// Munk moment). Turn off only when the vehicle's coefficients already contain those terms
   /// (Prestero's Xwq, Yur_a, Nuv_a, ...).
@@ -61,12 +61,12 @@ struct CrossFlow {
 
 struct VehicleModel {
   std::string name;
-  std::string source;                   ///< file it came from, for messages
-  Matrix3 R_BS = Matrix3::Identity();   ///< S → Bullet body axes (`body_axes`)
+  std::string source;                  ///< file it came from, for messages
+  Matrix3 R_BS = Matrix3::Identity();  ///< S → Bullet body axes (`body_axes`)
   MassProperties mass;
   Hydrostatics hydrostatics;
   AddedMass added_mass;
-  std::vector<HydroTerm> terms;         ///< dimensional coefficient terms
+  std::vector<HydroTerm> terms;  ///< dimensional coefficient terms
   CrossFlow cross_flow;
   /// Density the coefficients were made for [kg/m^3]. Informational: forces use the Water's ρ.
   double reference_density = 1025.0;

@@ -7,25 +7,25 @@
 namespace avalon {
 
 struct VehicleState {
-  double time = 0;                          ///< water clock [s]
+  double time = 0;  ///< water clock [s]
   // Pose.
-  Matrix3 R_WS = Matrix3::Identity();       ///< SNAME body frame in the world
-  Vector3 p_WoO_W = Vector3::Zero();        ///< reference point O in the world [m]
-  Matrix3 R_NS = Matrix3::Identity();       ///< SNAME body frame in NED
-  Vector3 position_ned = Vector3::Zero();   ///< O in NED from the water's origin [m] (n, e, d)
-  EulerAngles attitude;                     ///< φ θ ψ [rad]
-  double depth = 0;                         ///< of O [m]
+  Matrix3 R_WS = Matrix3::Identity();      ///< SNAME body frame in the world
+  Vector3 p_WoO_W = Vector3::Zero();       ///< reference point O in the world [m]
+  Matrix3 R_NS = Matrix3::Identity();      ///< SNAME body frame in NED
+  Vector3 position_ned = Vector3::Zero();  ///< O in NED from the water's origin [m] (n, e, d)
+  EulerAngles attitude;                    ///< φ θ ψ [rad]
+  double depth = 0;                        ///< of O [m]
   // Velocities of O, in S.
-  Vector6 nu = Vector6::Zero();             ///< over ground [u v w p q r] [m/s, rad/s]
-  Vector6 nu_r = Vector6::Zero();           ///< through the water (relative to the current)
-  Vector3 current_S = Vector3::Zero();      ///< water velocity at O [m/s], S
+  Vector6 nu = Vector6::Zero();         ///< over ground [u v w p q r] [m/s, rad/s]
+  Vector6 nu_r = Vector6::Zero();       ///< through the water (relative to the current)
+  Vector3 current_S = Vector3::Zero();  ///< water velocity at O [m/s], S
   // Mass properties in force (dry mass plus payloads: ballast, trim, people).
-  double mass = 0;                          ///< [kg]
+  double mass = 0;                              ///< [kg]
   Vector3 center_of_gravity = Vector3::Zero();  ///< r_OG [m], S
   // Hydrostatics.
-  double submerged_volume = 0;              ///< [m^3]
+  double submerged_volume = 0;                   ///< [m^3]
   Vector3 center_of_buoyancy = Vector3::Zero();  ///< of the submerged part, r_OB [m], S
-  double wetted_fraction = 1;               ///< submerged / displaced volume, in [0, 1]
+  double wetted_fraction = 1;                    ///< submerged / displaced volume, in [0, 1]
 
   /// Speed over ground [m/s].
   double Speed() const { return nu.head<3>().norm(); }

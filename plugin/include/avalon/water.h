@@ -19,8 +19,8 @@ namespace avalon {
 /// One point of a current depth profile; the profile is linear between points and constant
 /// beyond the first and last.
 struct CurrentLayer {
-  double depth = 0;                          ///< below the mean free surface [m]
-  Vector3 velocity_ned = Vector3::Zero();    ///< current there [m/s], NED
+  double depth = 0;                        ///< below the mean free surface [m]
+  Vector3 velocity_ned = Vector3::Zero();  ///< current there [m/s], NED
 };
 
 /// A first-order Gauss-Markov (Ornstein-Uhlenbeck) variation of the current about its mean:
@@ -28,9 +28,9 @@ struct CurrentLayer {
 /// whatever the step, and the current varies about its mean instead of decaying to zero.
 struct CurrentVariation {
   bool enabled = false;
-  double time_constant = 300;                       ///< τ [s], > 0
-  Vector3 sigma_ned = Vector3(0.05, 0.05, 0.0);     ///< stationary std. deviation per axis [m/s]
-  std::uint64_t seed = 1;                           ///< same seed, same sequence
+  double time_constant = 300;                    ///< τ [s], > 0
+  Vector3 sigma_ned = Vector3(0.05, 0.05, 0.0);  ///< stationary std. deviation per axis [m/s]
+  std::uint64_t seed = 1;                        ///< same seed, same sequence
 };
 
 struct CurrentSettings {
@@ -42,9 +42,9 @@ struct CurrentSettings {
 };
 
 struct WaterSettings {
-  double density = 1025.0;                       ///< ρ [kg/m^3], sea water at 10 °C
-  Vector3 origin_W = Vector3::Zero();            ///< NED origin, on the mean free surface [m]
-  Vector3 east_hint_W = Vector3(1, 0, 0);        ///< its horizontal part is east (frames.h)
+  double density = 1025.0;                 ///< ρ [kg/m^3], sea water at 10 °C
+  Vector3 origin_W = Vector3::Zero();      ///< NED origin, on the mean free surface [m]
+  Vector3 east_hint_W = Vector3(1, 0, 0);  ///< its horizontal part is east (frames.h)
   CurrentSettings current;
 };
 

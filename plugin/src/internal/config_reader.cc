@@ -10,16 +10,24 @@ namespace {
 
 const char* TypeName(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
     case toml::node_type::date:
     case toml::node_type::time:
-    case toml::node_type::date_time: return "a date/time";
-    default: return "nothing";
+    case toml::node_type::date_time:
+      return "a date/time";
+    default:
+      return "nothing";
   }
 }
 
@@ -59,7 +67,8 @@ bool ConfigTable::Has(std::string_view key) const { return table_->contains(key)
 
 std::vector<std::string> ConfigTable::Keys() const {
   std::vector<std::pair<int, std::string>> keyed;
-  for (const auto& [key, node] : *table_) keyed.emplace_back(LineOfNode(node), std::string(key.str()));
+  for (const auto& [key, node] : *table_)
+    keyed.emplace_back(LineOfNode(node), std::string(key.str()));
   std::stable_sort(keyed.begin(), keyed.end());
   std::vector<std::string> keys;
   for (auto& [line, key] : keyed) keys.push_back(std::move(key));
@@ -146,7 +155,8 @@ std::string ConfigTable::GetString(std::string_view key) const {
 std::vector<double> ConfigTable::GetDoubleArray(std::string_view key) const {
   const toml::node& node = Require(key);
   const toml::array* array = node.as_array();
-  if (array == nullptr) Fail(key, std::string("expected an array of numbers, found ") + TypeName(node));
+  if (array == nullptr)
+    Fail(key, std::string("expected an array of numbers, found ") + TypeName(node));
   std::vector<double> values;
   for (size_t i = 0; i < array->size(); ++i) {
     values.push_back(NumberFrom(*array->get(i), FieldName(key) + "[" + std::to_string(i) + "]"));
@@ -179,8 +189,8 @@ Eigen::MatrixXd ConfigTable::GetMatrix(std::string_view key, int rows, int cols)
                         FieldName(key) + "[" + std::to_string(r) + "]", "expected " + shape);
     }
     for (int c = 0; c < cols; ++c) {
-      m(r, c) = NumberFrom(*row->get(size_t(c)),
-                           FieldName(key) + "[" + std::to_string(r) + "][" + std::to_string(c) + "]");
+      m(r, c) = NumberFrom(*row->get(size_t(c)), FieldName(key) + "[" + std::to_string(r) + "][" +
+                                                     std::to_string(c) + "]");
     }
   }
   return m;
@@ -196,7 +206,8 @@ ConfigTable ConfigTable::GetTable(std::string_view key) const {
 std::vector<ConfigTable> ConfigTable::GetTableArray(std::string_view key) const {
   const toml::node& node = Require(key);
   const toml::array* array = node.as_array();
-  if (array == nullptr) Fail(key, std::string("expected an array of tables, found ") + TypeName(node));
+  if (array == nullptr)
+    Fail(key, std::string("expected an array of tables, found ") + TypeName(node));
   std::vector<ConfigTable> tables;
   for (size_t i = 0; i < array->size(); ++i) {
     const toml::table* table = array->get(i)->as_table();
