@@ -57,10 +57,13 @@ void BM_ActionUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_ActionUpdate);
 
-// 1000 vehicles spread over a grid (no contacts): the world's step with and without the
-// hydrodynamics, so the share of hydrodynamics in the step is the difference over the total.
+// 1000 vehicles spread over a grid: the world's step with and without the hydrodynamics, so the
+// share of hydrodynamics in the step is the difference over the total. Arg 0: hydrodynamics off/on;
+// arg 1: 0 = free swimming (no contacts, Bullet has least to do), 1 = every vehicle resting on a
+// seabed plane (one contact manifold each, as in a docking or landing scene).
 void BM_WorldStep(benchmark::State& state) {
   const bool with_hydrodynamics = state.range(0) != 0;
+  const bool on_seabed = state.range(1) != 0;
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
   btDbvtBroadphase broadphase;
@@ -68,20 +71,25 @@ void BM_WorldStep(benchmark::State& state) {
   btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
   world.setGravity(btVector3(0, 0, -9.81));
   Water water({}, ToEigen(world.getGravity()));
-  const VehicleModel model = BenchmarkVehicle();
+  VehicleModel model = BenchmarkVehicle();
+  if (on_seabed) model.mass.mass *= 1.05;  // negatively buoyant: it stays on the seabed
   btCapsuleShapeX shape(0.095, 1.4);
+  btStaticPlaneShape seabed_shape(btVector3(0, 0, 1), btScalar(-30));
+  btRigidBody seabed(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &seabed_shape));
+  if (on_seabed) world.addRigidBody(&seabed);
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<std::unique_ptr<HydrodynamicsAction>> actions;
   for (int i = 0; i < 1000; ++i) {
     btTransform X;
     X.setIdentity();
-    X.setOrigin(btVector3(btScalar(4 * (i % 32)), btScalar(4 * (i / 32)), btScalar(-20)));
+    X.setOrigin(btVector3(btScalar(4 * (i % 32)), btScalar(4 * (i / 32)),
+                          btScalar(on_seabed ? -30 + 0.094 : -20)));
     btVector3 inertia;
     shape.calculateLocalInertia(30, inertia);
     bodies.push_back(std::make_unique<btRigidBody>(
         btRigidBody::btRigidBodyConstructionInfo(30, nullptr, &shape, inertia)));
     bodies.back()->setWorldTransform(X);
-    bodies.back()->setLinearVelocity(btVector3(0.5, 0.1, 0));
+    if (!on_seabed) bodies.back()->setLinearVelocity(btVector3(0.5, 0.1, 0));
     bodies.back()->setActivationState(DISABLE_DEACTIVATION);
     world.addRigidBody(bodies.back().get());
     if (with_hydrodynamics) {
@@ -92,8 +100,12 @@ void BM_WorldStep(benchmark::State& state) {
   for (auto _ : state) world.stepSimulation(btScalar(1.0 / 240.0), 1, btScalar(1.0 / 240.0));
   for (auto& a : actions) world.removeAction(a.get());
   for (auto& b : bodies) world.removeRigidBody(b.get());
+  if (on_seabed) world.removeRigidBody(&seabed);
 }
-BENCHMARK(BM_WorldStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStep)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"hydrodynamics", "seabed"})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace avalon
