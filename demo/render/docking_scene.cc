@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 
 namespace avalon {
 namespace {
@@ -13,7 +14,8 @@ constexpr float kDsrvRadius = 1.2f;
 constexpr float kSubHalfLength = 55.0f;
 constexpr float kSubRadius = 5.0f;
 constexpr double kSeabedZ = -40.0;
-constexpr double kHatchX = -20.0;  // the submarine's aft escape trunk, from its centre [m]
+constexpr double kHatchX =
+    -10.0;  // the aft hatch seat, from the submarine's centre (features.toml)
 
 Eigen::Affine3f Translation(float x, float y, float z) {
   return Eigen::Affine3f(Eigen::Translation3f(x, y, z));
@@ -57,11 +59,21 @@ MeshData PrimitiveLamps() {
   return mesh;
 }
 
-MeshData LoadOrPrimitive(const std::string& dir, const char* file, MeshData (*primitive)(),
-                         bool* used_primitive) {
+MeshData PrimitiveLightPost() {
+  MeshData mesh = MakeCylinder(0.5f, 2.2f, 16);
+  AppendMesh(&mesh, MakeEllipsoid({0.28f, 0.28f, 0.2f}, 12, 6), Translation(0, 0, 2.3f));
+  return mesh;
+}
+
+// The first of the files that exists in dir (render meshes before physics meshes), or the
+// primitive stand-in.
+MeshData LoadOrPrimitive(const std::string& dir, std::initializer_list<const char*> files,
+                         MeshData (*primitive)(), bool* used_primitive) {
   if (!dir.empty()) {
-    const std::string path = dir + "/" + file;
-    if (std::ifstream(path).good()) return LoadMesh(path);
+    for (const char* file : files) {
+      const std::string path = dir + "/" + file;
+      if (std::ifstream(path).good()) return LoadMesh(path);
+    }
   }
   *used_primitive = true;
   return primitive();
@@ -97,15 +109,17 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
   bool primitive = false;
   const std::string& dir = settings.mesh_dir;
   const MeshId seabed_mesh = scene->AddMesh(LoadOrPrimitive(
-      dir, "seabed.off", [] { return MakeTerrain(600.0f, 60, 1.5f); }, &primitive));
-  const MeshId sub_mesh =
-      scene->AddMesh(LoadOrPrimitive(dir, "submarine.off", PrimitiveSubmarine, &primitive));
-  const MeshId dsrv_mesh =
-      scene->AddMesh(LoadOrPrimitive(dir, "dsrv.off", PrimitiveDsrv, &primitive));
+      dir, {"seabed.off"}, [] { return MakeTerrain(400.0f, 80, 1.5f); }, &primitive));
+  const MeshId sub_mesh = scene->AddMesh(LoadOrPrimitive(
+      dir, {"submarine_render.off", "submarine.off"}, PrimitiveSubmarine, &primitive));
+  const MeshId dsrv_mesh = scene->AddMesh(
+      LoadOrPrimitive(dir, {"dsrv_render.off", "dsrv.off"}, PrimitiveDsrv, &primitive));
   const MeshId tower_mesh =
-      scene->AddMesh(LoadOrPrimitive(dir, "tower.off", PrimitiveTower, &primitive));
-  const MeshId lamp_mesh =
-      scene->AddMesh(LoadOrPrimitive(dir, "light.off", PrimitiveLamps, &primitive));
+      scene->AddMesh(LoadOrPrimitive(dir, {"tower.off"}, PrimitiveTower, &primitive));
+  const MeshId post_mesh =
+      scene->AddMesh(LoadOrPrimitive(dir, {"light.off"}, PrimitiveLightPost, &primitive));
+  // The floodlight housings are not an asset: small lamp boxes where the DSRV's lights sit.
+  const MeshId lamp_mesh = scene->AddMesh(PrimitiveLamps());
   if (used_primitives != nullptr) *used_primitives = primitive;
 
   Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
@@ -140,6 +154,13 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
   tower.translation() = Eigen::Vector3d(-60.0, 45.0, kSeabedZ);
   ids.tower = scene->AddObject(tower_mesh, rust, in_world(tower));
   ids.lamps = scene->AddObject(lamp_mesh, lamp, in_world(DefaultDsrvPose()));
+  // The thesis's underwater light (light.off), on the seabed abeam of the aft hatch.
+  Eigen::Isometry3d post = Eigen::Isometry3d::Identity();
+  post.translation() = Eigen::Vector3d(kHatchX - 6.0, 16.0, kSeabedZ);
+  Material post_paint;
+  post_paint.albedo = {0.55f, 0.55f, 0.5f};
+  post_paint.specular = 0.3f;
+  ids.light_post = scene->AddObject(post_mesh, post_paint, in_world(post));
 
   if (settings.floodlights) {
     // Two bow floodlights aimed forward and down, and one under the skirt lighting the hatch.
@@ -162,6 +183,16 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
     skirt.range = 10.0;
     skirt.colour = {0.8f, 0.85f, 0.9f};
     scene->AddSpotLight(skirt);
+    // The underwater light's beam points up from its lens (features.toml [light]).
+    SpotLight beacon;
+    beacon.parent = ids.light_post;
+    beacon.p_OoL_O = Eigen::Vector3d(0, 0, 2.45);
+    beacon.direction_O = Eigen::Vector3d(0, 0, 1);
+    beacon.inner_angle = 0.25;
+    beacon.outer_angle = 0.5;
+    beacon.range = 12.0;
+    beacon.colour = {0.7f, 0.9f, 1.0f};
+    scene->AddSpotLight(beacon);
   }
   return ids;
 }

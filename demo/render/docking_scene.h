@@ -17,16 +17,18 @@ struct DockingSceneIds {
   ObjectId submarine = 0;
   ObjectId dsrv = 0;
   ObjectId tower = 0;
-  ObjectId lamps = 0;  ///< the floodlight housings, moved with the DSRV
+  ObjectId lamps = 0;       ///< the floodlight housings, moved with the DSRV
+  ObjectId light_post = 0;  ///< the thesis's underwater light on the seabed (light.off)
 };
 
 /// How to build the docking scene. Meshes use the asset convention: x forward, y port, z up [m].
 struct DockingSceneSettings {
-  /// Folder with dsrv.off, submarine.off, seabed.off, tower.off, light.off; empty: primitives only.
+  /// Folder with dsrv_render.off (or dsrv.off), submarine_render.off (or submarine.off),
+  /// seabed.off, tower.off and light.off; empty: primitive stand-ins only.
   std::string mesh_dir;
   /// Orientation of the mesh frame in the world, for a world that is not z-up (identity if it is).
   Eigen::Matrix3d R_W_mesh = Eigen::Matrix3d::Identity();
-  /// Floodlight pair on the DSRV's bow and one under its mating skirt, in the DSRV mesh frame.
+  /// Floodlight pair on the DSRV's bow, one under its mating skirt, and the seabed light's beam.
   bool floodlights = true;
 };
 
@@ -40,7 +42,7 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
 void PlaceDsrv(RenderScene* scene, const DockingSceneIds& ids, const Eigen::Isometry3d& X_W_dsrv);
 
 /// The demo's initial layout in a z-up world [m]: seabed at z = -40, submarine resting on it with
-/// its bow to +x, DSRV 12 m above and 20 m astern of the submarine's mating hatch.
+/// its bow to +x, DSRV 12 m above and 20 m astern of the submarine's aft hatch seat (x = -10 m).
 Eigen::Isometry3d DefaultSubmarinePose();
 Eigen::Isometry3d DefaultDsrvPose();
 

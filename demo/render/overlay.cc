@@ -212,6 +212,7 @@ Overlay::Overlay(GlProcLoader loader) : gl_(internal::LoadGlApi(loader)) {
 
 Overlay::~Overlay() {
   ImGui::SetCurrentContext(context_);
+  if (shutdown_hook_) shutdown_hook_();
   backend_.reset();
   ImGui::DestroyContext(context_);
 }

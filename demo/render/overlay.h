@@ -2,7 +2,9 @@
 // menus. Draws through the renderer's GL loader, so it appears in headless video too.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "render/controls.h"
@@ -47,11 +49,16 @@ class Overlay {
   /// Renders the frame's draw lists into the current framebuffer.
   void EndFrame();
 
+  /// Called (with this overlay's context current) when the overlay is destroyed: the window
+  /// backend uses it to shut its ImGui platform backend down first. Empty to clear.
+  void SetShutdownHook(std::function<void()> hook) { shutdown_hook_ = std::move(hook); }
+
  private:
   void DrawContents(const InstrumentPanel& panel, const OverlayOptions& options,
                     std::vector<OperatorCommand>* commands);
 
   ImGuiContext* context_ = nullptr;
+  std::function<void()> shutdown_hook_;
   float laid_out_scale_ = 0.0f;  // the UI scale the windows were last laid out at
   internal::GlApi gl_;
   std::unique_ptr<internal::ImGuiGl3> backend_;

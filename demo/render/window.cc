@@ -93,8 +93,10 @@ Window::Window(int width, int height, const std::string& title, bool vsync)
 
 Window::~Window() {
   if (impl_->overlay != nullptr) {
+    // The overlay outlives the window: detach from it now.
     ImGui::SetCurrentContext(impl_->overlay->context());
     ImGui_ImplGlfw_Shutdown();
+    impl_->overlay->SetShutdownHook(nullptr);
   }
   glfwDestroyWindow(impl_->window);
   glfwTerminate();
@@ -109,6 +111,12 @@ void Window::AttachOverlay(Overlay* overlay) {
   impl_->overlay = overlay;
   ImGui::SetCurrentContext(overlay->context());
   ImGui_ImplGlfw_InitForOpenGL(impl_->window, true);
+  // If the overlay goes first, it shuts the GLFW backend down while its context still exists.
+  Impl* impl = impl_.get();
+  overlay->SetShutdownHook([impl] {
+    ImGui_ImplGlfw_Shutdown();
+    impl->overlay = nullptr;
+  });
 }
 
 void Window::PollEvents(double dt) {

@@ -30,7 +30,8 @@ class Window {
   /// glfwGetProcAddress, for Renderer and Overlay (valid while a window context is current).
   static GlProcLoader Loader();
 
-  /// Routes the window's input to the overlay's ImGui context too (menus, help window).
+  /// Routes the window's input to the overlay's ImGui context too (menus, help window). Destroy
+  /// the overlay and the renderer before the window: they free GL objects in its context.
   void AttachOverlay(Overlay* overlay);
   /// Processes window events and polls the first gamepad; dt is the time since the last poll [s].
   void PollEvents(double dt);

@@ -169,7 +169,7 @@ TEST(Mesh, DockingSceneFallsBackToPrimitivesWithoutAssets) {
   settings.mesh_dir = ::testing::TempDir() + "/no_meshes_here";
   const DockingSceneIds ids = BuildDockingScene(&scene, settings, &primitives);
   EXPECT_TRUE(primitives);
-  EXPECT_EQ(scene.lights().size(), 3u);
+  EXPECT_EQ(scene.lights().size(), 4u);  // three on the DSRV, one on the seabed light
   // The DSRV primitive has the real DSRV's 15 m length (vehicle-data.md).
   const MeshData& dsrv = scene.meshes()[scene.object(ids.dsrv).mesh];
   EXPECT_NEAR(dsrv.BoundsMax().x() - dsrv.BoundsMin().x(), 15.0f, 0.01f);
