@@ -65,3 +65,6 @@ avalon_add_benchmark(avalon_dis_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/../benchma
 if(TARGET avalon_dis_benchmark)
   target_link_libraries(avalon_dis_benchmark PRIVATE avalon::dis)
 endif()
+
+# The Player/Ghost loop on a vehicle simulated by the hydrodynamics action (tests/support world).
+avalon_add_test(avalon_dis_vehicle_tests SOURCES simulated_vehicle_test.cc LIBS avalon::dis)
