@@ -17,6 +17,13 @@ MeshHull::MeshHull(const TriangleMesh& mesh_B)
       if (v < 0 || v >= int(vertices_.size())) {
         throw std::invalid_argument("MeshHull: triangle index out of range");
       }
+  precomputed_.reserve(triangles_.size());
+  for (const auto& tri : triangles_) {
+    const Vector3& a = vertices_[tri[0]];
+    const Vector3& b = vertices_[tri[1]];
+    const Vector3& c = vertices_[tri[2]];
+    precomputed_.push_back({(b - a).cross(c - a), a + b + c, a.dot(b.cross(c))});
+  }
   const SolidProperties solid = ComputeSolidProperties(mesh_B);
   if (!(solid.volume > 0)) {
     throw std::invalid_argument("MeshHull: the mesh has no positive volume (validate it first)");
@@ -51,24 +58,33 @@ SubmergedVolume MeshHull::SubmergedBelowPlane(const Vector3& down_B, double dept
 
   // Sum over the clipped triangles of d = a'·(b'×c') (six times the signed volume of the
   // tetrahedron P a b c, primes relative to P) and of d (a'+b'+c') (24 times its first moment).
+  // A wholly submerged triangle uses its precomputed D, N, S: d = D - P·N, and its moment
+  // d (S - 3P) is accumulated as Σ d S, the -3P Σ d being added once at the end.
   double six_volume = 0;
-  Vector3 moment = Vector3::Zero();
+  Vector3 moment_S = Vector3::Zero();  // Σ d S over wholly submerged triangles (about B's origin)
+  Vector3 moment = Vector3::Zero();    // Σ d (a'+b'+c') over clipped triangles (about P)
+  double six_volume_clipped = 0;
   auto add = [&](const Vector3& a, const Vector3& b, const Vector3& c) {
     const double d = a.dot(b.cross(c));
-    six_volume += d;
+    six_volume_clipped += d;
     moment += d * (a + b + c);
   };
-  for (const auto& tri : triangles_) {
+  const int triangle_count = int(triangles_.size());
+  for (int t = 0; t < triangle_count; ++t) {
+    const auto& tri = triangles_[t];
     const double d0 = depth_[tri[0]], d1 = depth_[tri[1]], d2 = depth_[tri[2]];
     const int below = (d0 > 0) + (d1 > 0) + (d2 > 0);
     if (below == 0) continue;
+    if (below == 3) {
+      const TrianglePrecomputed& pre = precomputed_[t];
+      const double d = pre.triple - apex.dot(pre.normal);
+      six_volume += d;
+      moment_S += d * pre.sum;
+      continue;
+    }
     const Vector3 p0 = vertices_[tri[0]] - apex;
     const Vector3 p1 = vertices_[tri[1]] - apex;
     const Vector3 p2 = vertices_[tri[2]] - apex;
-    if (below == 3) {
-      add(p0, p1, p2);
-      continue;
-    }
     // Rotate the corners (keeping the winding) so that corner a is the odd one out: the only one
     // below (below == 1) or the only one above (below == 2).
     const bool odd_is_below = below == 1;
@@ -91,6 +107,8 @@ SubmergedVolume MeshHull::SubmergedBelowPlane(const Vector3& down_B, double dept
       add(ab, *c, ca);
     }
   }
+  moment += moment_S - 3.0 * six_volume * apex;
+  six_volume += six_volume_clipped;
   SubmergedVolume out;
   out.volume = six_volume / 6.0;
   if (out.volume <= 0) return {};

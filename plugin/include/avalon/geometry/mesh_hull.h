@@ -41,8 +41,16 @@ class MeshHull final : public Hull {
   SubmergedVolume SubmergedBelowPlane(const Vector3& down_B, double depth_of_origin) const;
 
  private:
+  // Per triangle (a, b, c), for the wholly submerged ones: D = a·(b×c), N = (b-a)×(c-a) and
+  // S = a+b+c, so that the tetrahedron with apex P costs one dot product: d = D - P·N.
+  struct TrianglePrecomputed {
+    Vector3 normal;  // N
+    Vector3 sum;     // S
+    double triple;   // D
+  };
   std::vector<Vector3> vertices_;
   std::vector<std::array<int, 3>> triangles_;
+  std::vector<TrianglePrecomputed> precomputed_;
   SubmergedVolume full_;
   Vector3 sphere_center_B_;
   double sphere_radius_;
