@@ -415,7 +415,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   body_->applyCentralImpulse(ToBullet(impulse_W));
   body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
   shadow_v_W_ = v_B_next_W + dt * contact_force_W / bullet_mass_;
-  shadow_w_W_ = w_next_W + I_bullet_W.inverse() * (dt * contact_moment_W);
+  shadow_w_W_ = w_next_W;
+  if (!contact_moment_W.isZero(0)) shadow_w_W_ += I_bullet_W.inverse() * (dt * contact_moment_W);
   stored_v_W_ = body_->getLinearVelocity();
   stored_w_W_ = body_->getAngularVelocity();
   // With linear or angular factors (a user's 2-D constraint) Bullet scales the impulse; then the
