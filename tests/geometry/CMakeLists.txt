@@ -8,12 +8,16 @@ avalon_set_warnings(avalon_geometry_test_support)
 if(AVALON_BUILD_TESTS)
   avalon_add_test(avalon_geometry_tests
     SOURCES
+      assets_test.cc
       collision_shapes_test.cc
       floating_test.cc
       mass_properties_test.cc
       mesh_hull_test.cc
+      mesh_import_config_test.cc
       triangle_mesh_test.cc
-    LIBS avalon_geometry_test_support)
+    LIBS avalon_geometry_test_support tomlplusplus::tomlplusplus)
+  # mesh_import_config_test.cc checks an internal reader (plugin/src/geometry/).
+  target_include_directories(avalon_geometry_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
 endif()
 
 avalon_add_benchmark(avalon_geometry_benchmarks
