@@ -268,6 +268,35 @@ TEST(NpsAuv2, TwentyTwentyZigZagIsReportedAndStable) {
   }
 }
 
+TEST(NpsAuv2, TurningCircleIsTheSameAtAnyHeadingAndSubstep) {
+  // Drake's check (the scene turned about the vertical) and Jolt's (the substep changed): the
+  // figures are properties of the vehicle, not of the world frame or the step.
+  ManoeuvreSettings base = NpsRun();
+  base.max_time = 150;
+  const TurningCircleResult reference = RunTurningCircle(base, 20 * kDeg);
+  ManoeuvreSettings turned = base;
+  turned.heading = 2.0;
+  ManoeuvreSettings fine = base;
+  fine.time_step = base.time_step / 2;
+  ManoeuvreSettings coarse = base;
+  coarse.time_step = base.time_step * 2;
+  // Float Bullet stores the pose in single precision: the turned run differs by rounding only.
+  const double tolerance = std::is_same_v<btScalar, float> ? 0.05 : 0.01;  // [m]
+  const TurningCircleResult at_heading = RunTurningCircle(turned, 20 * kDeg);
+  EXPECT_NEAR(at_heading.tactical_diameter, reference.tactical_diameter, tolerance);
+  EXPECT_NEAR(at_heading.advance, reference.advance, tolerance);
+  EXPECT_NEAR(at_heading.steady_turn_rate, reference.steady_turn_rate, 1e-4);
+  for (const ManoeuvreSettings* s : {&fine, &coarse}) {
+    const TurningCircleResult r = RunTurningCircle(*s, 20 * kDeg);
+    // The turn is resolved at the substep, so 90° and 180° are found to within U·dt; the
+    // integration itself is first order in dt.
+    EXPECT_NEAR(r.tactical_diameter, reference.tactical_diameter,
+                0.02 * reference.tactical_diameter);
+    EXPECT_NEAR(r.steady_turn_rate, reference.steady_turn_rate,
+                0.02 * std::abs(reference.steady_turn_rate));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // DSRV (derived model; the checks are its documented performance and physical invariants).
 

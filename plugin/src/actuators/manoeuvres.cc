@@ -23,7 +23,7 @@ void StepHeld(VehicleRig& rig, const ManoeuvreSettings& s, bool hold_pitch,
                                 s.pitch_rate_hold_gain * st.nu(4));
   }
   if (hold_heading && (s.heading_hold_gain != 0 || s.heading_rate_hold_gain != 0)) {
-    rig.vehicle().SetRudder(s.heading_hold_gain * WrapAngle(st.attitude.yaw) +
+    rig.vehicle().SetRudder(s.heading_hold_gain * WrapAngle(st.attitude.yaw - s.heading) +
                             s.heading_rate_hold_gain * st.nu(5));
   }
   rig.Step(s.time_step);
@@ -41,6 +41,7 @@ std::unique_ptr<VehicleRig> Approach(const ManoeuvreSettings& s, bool hold) {
     throw std::invalid_argument("manoeuvre: time_step and max_time must be > 0");
   VehicleRigSettings rig_settings;
   rig_settings.position_ned = Vector3(0, 0, s.depth);
+  rig_settings.attitude.yaw = s.heading;
   rig_settings.water.density = s.water_density;
   Vehicle vehicle = LoadVehicle(s.vehicle_file, s.configuration);
   if (s.trim_neutral)

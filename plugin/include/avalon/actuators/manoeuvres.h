@@ -12,11 +12,12 @@ namespace avalon {
 
 struct ManoeuvreSettings {
   std::filesystem::path vehicle_file;
-  std::string configuration;    ///< "" = the file's default
-  double depth = 50;            ///< start depth of O [m]
-  double time_step = 0.01;      ///< Bullet fixed substep [s]
-  double rpm = 0;               ///< propulsion [rev/min]; 0 = the roles' cruise_rpm
-  double initial_speed = 0;     ///< surge at the start of the approach [m/s]
+  std::string configuration;  ///< "" = the file's default
+  double depth = 50;          ///< start depth of O [m]
+  double heading = 0;         ///< start heading ψ [rad], 0 north (the figures do not depend on it)
+  double time_step = 0.01;    ///< Bullet fixed substep [s]
+  double rpm = 0;             ///< propulsion [rev/min]; 0 = the roles' cruise_rpm
+  double initial_speed = 0;   ///< surge at the start of the approach [m/s]
   double approach_time = 100;   ///< straight run before execution, fins at zero [s]
   double water_density = 1025;  ///< [kg/m³] (REMUS 100's published figures use 1030)
   /// Pitch hold for the straight line, turning circle and horizontal zig-zag: stern plane
