@@ -98,13 +98,16 @@ int main(int argc, char** argv) {
     options.grid_centre_W = targets.X_W_dsrv.translation();
     avalon::InstrumentPanel panel = SamplePanel();
     avalon::Frame frame;
+    // The panel is laid out for 720 rows; scale it with the picture.
+    avalon::OverlayOptions overlay_options;
+    overlay_options.ui_scale = float(height) / 720.0f;
     for (int v = 0; v < avalon::kViewModeCount; ++v) {
       const auto view = static_cast<avalon::ViewMode>(v);
       panel.view_name = avalon::ViewModeName(view);
       const avalon::CameraPose camera = avalon::ComputeCamera(view, targets, avalon::OrbitState{});
       renderer.Draw(scene, camera, options, width, height);
       overlay.BeginFrame(width, height, 1.0 / 30.0);
-      overlay.Draw(panel, avalon::OverlayOptions{}, nullptr);
+      overlay.Draw(panel, overlay_options, nullptr);
       overlay.EndFrame();
       context.ReadFrame(&frame);
       const std::string path = out_dir + "/preview_" + avalon::ViewModeName(view) + ".png";
@@ -125,7 +128,7 @@ int main(int argc, char** argv) {
         renderer.Draw(scene, avalon::ComputeCamera(avalon::ViewMode::kOrbit, targets, orbit),
                       options, width, height);
         overlay.BeginFrame(width, height, 1.0 / kFps);
-        overlay.Draw(panel, avalon::OverlayOptions{}, nullptr);
+        overlay.Draw(panel, overlay_options, nullptr);
         overlay.EndFrame();
         context.ReadFrame(&frame);
         video.Write(frame);
