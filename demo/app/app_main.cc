@@ -56,7 +56,7 @@ const Eigen::Matrix3d kR_WN = (Eigen::Matrix3d() << 0, 1, 0, 1, 0, 0, 0, 0, -1).
 // DIS updates go out at this rate of simulated time, whatever the video frame rate.
 constexpr double kDisInterval = 1.0 / 30.0;  // [s]
 // The default video shows the whole scenario in at most this long (time-lapse when longer).
-constexpr double kDefaultVideoLength = 25.0;  // [s]
+constexpr double kDefaultVideoLength = 20.0;  // [s]
 
 struct Options {
   std::string scenario;
@@ -202,6 +202,24 @@ void WriteOutputs(const avalon::ScenarioSummary& summary, const fs::path& summar
   if (!quiet) avalon::WriteSummary(summary, std::cout);
 }
 
+// The instructor station's panel: the first remote DSRV's dead-reckoned state.
+void FillPanelFromRemote(const std::vector<avalon::RemoteEntity>& entities, double seabed_depth,
+                         avalon::InstrumentPanel* panel) {
+  panel->mating_state = "instructor station: " + std::to_string(entities.size()) + " remote";
+  const auto dsrv = std::find_if(entities.begin(), entities.end(),
+                                 [](const auto& e) { return e.type == avalon::kDsrvEntityType; });
+  if (dsrv == entities.end()) return;
+  constexpr double kRadToDeg = 180.0 / M_PI;
+  panel->depth = dsrv->position_ned.z();
+  panel->altitude = seabed_depth - panel->depth;
+  panel->heading_deg = std::fmod(dsrv->attitude.yaw * kRadToDeg + 360.0, 360.0);
+  panel->pitch_deg = dsrv->attitude.pitch * kRadToDeg;
+  panel->roll_deg = dsrv->attitude.roll * kRadToDeg;
+  panel->speed = dsrv->velocity_ned.norm();
+  panel->depth_history.Push(float(panel->depth));
+  panel->pitch_history.Push(float(panel->pitch_deg));
+}
+
 // The scenario headless: simulate, render at the video frame rate, write the outputs.
 int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out_dir) {
   if (o.duration > 0) scenario.duration = o.duration;
@@ -345,7 +363,6 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
   ui.instruments = !o.no_instruments;
   avalon::InstrumentPanel panel;
   panel.view_name = avalon::ViewModeName(ui.view);
-  panel.mating_state = "instructor station";
   avalon::Frame frame;
   avalon::ProgressBar progress(duration, std::cerr);
   const double start = WallSeconds();
@@ -359,6 +376,7 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
     listener.Poll(now);
     most = std::max(most, listener.entities().size());
     scene.PlaceRemote(listener.entities(), kR_WN);
+    FillPanelFromRemote(listener.entities(), scenario.seabed_depth, &panel);
     panel.sim_time = now;
     if (writer) {
       Picture{renderer, overlay, scene}.Draw(ui, avalon::OrbitState{}, panel, o.width, o.height,
@@ -452,8 +470,8 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
     } else {
       listener->Poll(now);
       scene.PlaceRemote(listener->entities(), kR_WN);
+      FillPanelFromRemote(listener->entities(), seabed_depth, &panel);
       panel.sim_time = now;
-      panel.mating_state = "instructor station";
       rtf = 1.0;
     }
     panel.real_time_factor = rtf;
@@ -491,8 +509,8 @@ int main(int argc, char** argv) {
       "With no display (DISPLAY and WAYLAND_DISPLAY unset) or --headless, plays the docking "
       "scenario through the scenario runner, renders it offscreen (OSMesa) and writes into "
       "--output-dir: the video (MP4 through the ffmpeg program; PNG frames with --frames-dir or "
-      "when ffmpeg is missing), telemetry.csv and summary.txt. A scenario longer than 25 s is "
-      "time-lapsed so that the whole docking fits in 25 s of video (--time-lapse changes it; "
+      "when ffmpeg is missing), telemetry.csv and summary.txt. A scenario longer than 20 s is "
+      "time-lapsed so that the whole docking fits in 20 s of video (--time-lapse changes it; "
       "physics always runs at the scenario's fixed substep).\n\n"
       "With a display, opens a window and runs the scenario in real time (time scale with = and "
       "-); the keyboard and a gamepad fly the DSRV (press H for the controls; any vehicle "
@@ -521,7 +539,7 @@ int main(int argc, char** argv) {
                  "default 30 s)")
       ->check(CLI::PositiveNumber);
   app.add_option("--time-lapse", o.time_lapse,
-                 "simulated seconds per second of video (default: fit the run into 25 s)")
+                 "simulated seconds per second of video (default: fit the run into 20 s)")
       ->check(CLI::Range(0.01, 1000.0));
   app.add_option("--time-scale", o.time_scale,
                  "window: simulated seconds per wall second at start; with --dis-send headless, "

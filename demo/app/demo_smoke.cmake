@@ -61,6 +61,13 @@ if(last_time LESS 2.9)
   message(FATAL_ERROR "telemetry.csv ends at t = ${last_time} s, not 3 s")
 endif()
 
+if(MODE STREQUAL "window")
+  # Only the window path reports where it wrote on exit this way.
+  string(FIND "${err}" "avalon-demo: telemetry" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "the window run did not report its outputs:\n${err}")
+  endif()
+endif()
 if(MODE STREQUAL "headless")
   # 10 fps for 3 s of simulated time without time-lapse: frames at t = 0, 0.1, ..., 3.0.
   require_file("${OUT}/frames/frame_00000.png")
