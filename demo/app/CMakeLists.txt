@@ -1,15 +1,28 @@
 # avalon-demo: the docking demo (headless video by default, a window when there is a display).
 find_package(CLI11 REQUIRED)
-add_executable(avalon-demo
-  app_main.cc
-  demo_scene.cc
-  demo_session.cc)
-target_link_libraries(avalon-demo PRIVATE avalon::avalon avalon::dis avalon_render CLI11::CLI11)
+# The session and scene glue, shared by the program and its tests.
+add_library(avalon_demo_app STATIC demo_scene.cc demo_session.cc)
+target_include_directories(avalon_demo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(avalon_demo_app PUBLIC avalon::avalon avalon::dis avalon_render)
+avalon_set_warnings(avalon_demo_app)
+
+add_executable(avalon-demo app_main.cc)
+target_link_libraries(avalon-demo PRIVATE avalon_demo_app CLI11::CLI11)
 target_compile_definitions(avalon-demo PRIVATE AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 avalon_set_warnings(avalon-demo)
 install(TARGETS avalon-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(AVALON_BUILD_TESTS)
+  # tests/ is added after demo/, so avalon_add_test is not defined yet here: the same by hand.
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(avalon_demo_session_test demo_session_test.cc)
+  target_link_libraries(avalon_demo_session_test PRIVATE avalon_demo_app GTest::gtest_main)
+  target_compile_definitions(avalon_demo_session_test PRIVATE
+    AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  avalon_set_warnings(avalon_demo_session_test)
+  gtest_discover_tests(avalon_demo_session_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
   # Headless smoke test: a short run at small size with PNG frames, checked by demo_smoke.cmake.
   add_test(NAME AvalonDemo.HeadlessRunWritesFramesTelemetryAndSummary
     COMMAND ${CMAKE_COMMAND}
