@@ -212,8 +212,6 @@ std::vector<std::vector<Vector3>> RunHacd(const TriangleMesh& mesh,
   hacd.SetAddNeighboursDistPoints(false);
   hacd.SetAddFacesPoints(settings.add_face_points);
   hacd.SetCallBack(nullptr);
-  // HACD measures concavity on the mesh normalised to a unit bounding box, and denormalises the
-  // hulls afterwards (hacdHACD.cpp: Compute → NormalizeData ... DenormalizeData).
   if (!hacd.Compute()) throw std::runtime_error("HACD failed to decompose the mesh");
 
   std::vector<std::vector<Vector3>> pieces;

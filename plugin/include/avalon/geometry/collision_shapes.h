@@ -74,14 +74,17 @@ OwnedShape MakeConvexHullShape(const TriangleMesh& mesh, const ConvexHullSetting
 /// Parameters of HACD (Mamou & Ghorbel 2009, Debian's libHACD). Part of the cache key.
 struct ConvexDecompositionSettings {
   int min_clusters = 2;  ///< stop merging at this many pieces, >= 1
-  /// Largest allowed concavity of a piece, as a fraction of the bounding-box diagonal (HACD works
-  /// on the mesh normalised to a unit box), > 0. Smaller keeps more of a concave shape.
+  /// HACD's largest allowed concavity of a piece, > 0. HACD normalises the mesh's size before
+  /// measuring it (the DSRV and the same mesh ×10 give 122 and 125 pieces); smaller keeps more of
+  /// a concave shape. With the defaults the DSRV hull gives about 120 pieces and its skirt stays
+  /// open (tests/geometry/assets_test.cc).
   double concavity = 0.05;
-  int max_vertices_per_hull = 64;         ///< >= 4
-  double compacity_weight = 1e-4;         ///< HACD's α
-  double volume_weight = 0.0;             ///< HACD's β
-  double connect_distance = 30.0;         ///< HACD's connection distance for disjoint parts
-  bool add_extra_distance_points = true;  ///< better concavity on open concave pieces (the skirt)
+  int max_vertices_per_hull = 64;  ///< >= 4
+  double compacity_weight = 1e-4;  ///< HACD's α
+  double volume_weight = 0.0;      ///< HACD's β
+  double connect_distance = 30.0;  ///< HACD's connection distance for disjoint parts
+  /// Needed to keep the DSRV's skirt open: without it HACD closes the skirt's opening.
+  bool add_extra_distance_points = true;
   bool add_face_points = true;
   /// Directory of cached decompositions; empty = no cache. Created if missing.
   std::filesystem::path cache_directory;
