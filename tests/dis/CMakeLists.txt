@@ -24,8 +24,8 @@ set(_open_dis_stamp ${_open_dis_dir}/node_modules/open-dis/package.json)
 if(AVALON_NODE AND AVALON_NPM)
   add_custom_command(OUTPUT ${_open_dis_stamp}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${_open_dis_dir}
-    COMMAND ${AVALON_NPM} install --prefix ${_open_dis_dir} --no-audit --no-fund
-            --no-save open-dis@1.3.6
+    COMMAND ${CMAKE_COMMAND} -DNPM=${AVALON_NPM} -DDIR=${_open_dis_dir}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/interop/npm_install.cmake
     COMMENT "npm install open-dis@1.3.6 (interop peer for the DIS tests)"
     VERBATIM)
   add_custom_target(avalon_dis_open_dis ALL DEPENDS ${_open_dis_stamp})
