@@ -1,5 +1,6 @@
 #include "avalon/actuators/thruster.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -128,6 +129,25 @@ TEST(Thruster, AdvanceRatioUsesTheAxialInflowThroughTheWater) {
   bench.state.current_S = Vector3(-1.25, 0, 0);
   bench.Step(thruster, 0.01);
   EXPECT_NEAR(thruster.advance_ratio(), j, 1e-12);
+}
+
+TEST(Thruster, StaysFiniteAsTheShaftStopsInAStream) {
+  // A cubic K_T(J) times n² would grow like V_a³/n as n → 0; the curve is held at |J| ≤ 5.
+  EffectorBench bench;
+  ThrusterSettings s = Bollard();
+  s.thrust_coefficient.polynomial = {0.4, -0.3, 0.0, -0.05};
+  s.dynamics = RotorDynamics::kFirstOrder;
+  s.time_constant = 0.1;
+  Thruster thruster(s);
+  thruster.SetRpm(600);
+  bench.Run(thruster, 1.0, 0.01);
+  thruster.SetRpm(0);
+  bench.state.nu(0) = 2.0;
+  double largest = 0;
+  for (int i = 0; i < 2000; ++i)
+    largest = std::max(largest, std::abs(bench.Step(thruster, 0.01).wrench.force.x()));
+  EXPECT_TRUE(std::isfinite(largest));
+  EXPECT_LT(largest, 1000.0);
 }
 
 TEST(Thruster, TableCurveInterpolatesLinearlyAndHoldsItsEnds) {

@@ -11,6 +11,9 @@ namespace avalon {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+// Curves are evaluated with |J| at most this: beyond it no open-water data exist, and a cubic K(J)
+// times n² would grow without bound as n → 0 at a finite speed of advance.
+constexpr double kMaxAdvanceRatio = 5.0;
 
 void Require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("thruster: " + message);
@@ -100,12 +103,13 @@ PropellerLoad PropellerOpenWater(const ThrusterSettings& s, double density, doub
                                          !s.reverse_torque_coefficient.table_j.empty())
                                  ? s.reverse_torque_coefficient
                                  : s.torque_coefficient;
+  const double j = std::clamp(load.advance_ratio, -kMaxAdvanceRatio, kMaxAdvanceRatio);
   const double d2 = s.diameter * s.diameter;
   const double d4 = d2 * d2;
   const double n_abs_n = shaft_speed * abs_n;
   // Open-water propeller law (Carlton 2019 §6.2): T = ρD⁴K_T n|n|, Q = ρD⁵K_Q n|n|.
-  load.thrust = density * d4 * kt.Evaluate(load.advance_ratio) * n_abs_n;
-  load.torque = density * d4 * s.diameter * kq.Evaluate(load.advance_ratio) * n_abs_n;
+  load.thrust = density * d4 * kt.Evaluate(j) * n_abs_n;
+  load.torque = density * d4 * s.diameter * kq.Evaluate(j) * n_abs_n;
   return load;
 }
 
@@ -158,10 +162,11 @@ void Thruster::StepRotor(double dt, double density) {
       // Propeller load Q = c ω|ω| with ω = 2πn: c = ρD⁵K_Q/(2π)².
       const double omega = rpm_ * kTwoPi / 60.0;
       const double omega_cmd = target * kTwoPi / 60.0;
-      const double j_now =
+      const double j_raw =
           omega != 0 ? advance_speed_ * kTwoPi / (std::abs(omega) * settings_.diameter) : 0;
       const PropellerCurve& kq = settings_.torque_coefficient;
       const double d5 = std::pow(settings_.diameter, 5);
+      const double j_now = std::clamp(j_raw, -kMaxAdvanceRatio, kMaxAdvanceRatio);
       const double c = std::max(0.0, density * d5 * kq.Evaluate(j_now) / (kTwoPi * kTwoPi));
       // Steady-state voltage for the command, then J ω̇ = k_t (V − k_e ω)/R − c ω|ω| stepped by
       // backward Euler: c ω⁺|ω⁺| + β ω⁺ − γ = 0 with β = k_t k_e/R + J/dt, γ = k_t V/R + J ω/dt,

@@ -6,7 +6,8 @@
 // right-handed about d at positive n (then the water's drag torque, and so the torque on the
 // vehicle, is about −d), and the advance ratio J = V_a / (|n| D), V_a = (1 − w) · (inflow along d),
 // the inflow being the water velocity relative to the thruster, taken from the local flow
-// (body rotation and current included). Positive n pushes the vehicle along +d; negative n uses
+// (body rotation and current included). The curves are evaluated with |J| ≤ 5, beyond any
+// open-water data. Positive n pushes the vehicle along +d; negative n uses
 // the reverse curves. Thrust and torque fade to zero as the thruster leaves the water (its depth
 // goes from +D/2 to −D/2). Everything is in the SNAME body frame S about the reference point O.
 #pragma once
