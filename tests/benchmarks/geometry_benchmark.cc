@@ -3,8 +3,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
 
+#include "avalon/geometry/mass_properties.h"
 #include "avalon/geometry/mesh_hull.h"
+#include "avalon/geometry/triangle_mesh.h"
 #include "geometry/mesh_factory.h"
 
 namespace {
@@ -39,6 +42,24 @@ void BM_ClipHullFullySubmerged(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ClipHullFullySubmerged)->Unit(benchmark::kMicrosecond);
+
+// The committed DSRV physics hull (1,856 triangles), surfaced to its axis.
+void BM_ClipDsrvHullAtTheSurface(benchmark::State& state) {
+  static const avalon::MeshHull hull = [] {
+    avalon::TriangleMesh mesh =
+        avalon::LoadMesh({std::string(AVALON_ASSETS_DIR) + "/meshes/dsrv_hull.off"}).mesh;
+    avalon::TranslateMesh(&mesh, -avalon::ComputeSolidProperties(mesh).centroid);
+    return avalon::MeshHull(mesh);
+  }();
+  double angle = 0;
+  for (auto _ : state) {
+    angle += 0.001;
+    const avalon::Vector3 down(0.05 * std::sin(angle), 0.1 * std::cos(angle), -1.0);
+    benchmark::DoNotOptimize(hull.SubmergedBelowPlane(down.normalized(), 0.0));
+  }
+  state.counters["triangles"] = hull.triangle_count();
+}
+BENCHMARK(BM_ClipDsrvHullAtTheSurface)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
