@@ -202,6 +202,15 @@ void WriteOutputs(const avalon::ScenarioSummary& summary, const fs::path& summar
   if (!quiet) avalon::WriteSummary(summary, std::cout);
 }
 
+// Where a scenario's submarine lies before anything runs (the instructor station's layout): on
+// the seabed at its NED position and attitude, in the mesh convention.
+Eigen::Isometry3d ScenarioSubmarinePose(const avalon::Scenario& scenario) {
+  const avalon::SubmarineSpec& sub = scenario.submarine;
+  avalon::Vector3 p_ned = sub.position_ned;
+  if (sub.mode == "resting") p_ned.z() = scenario.seabed_depth - 0.5 * sub.diameter;
+  return avalon::MeshPoseFromSname(kR_WN * avalon::RotationFromEuler(sub.attitude), kR_WN * p_ned);
+}
+
 // The instructor station's panel: the first remote DSRV's dead-reckoned state.
 void FillPanelFromRemote(const std::vector<avalon::RemoteEntity>& entities, double seabed_depth,
                          avalon::InstrumentPanel* panel) {
@@ -213,6 +222,7 @@ void FillPanelFromRemote(const std::vector<avalon::RemoteEntity>& entities, doub
   panel->depth = dsrv->position_ned.z();
   panel->altitude = seabed_depth - panel->depth;
   panel->heading_deg = std::fmod(dsrv->attitude.yaw * kRadToDeg + 360.0, 360.0);
+  if (panel->heading_deg >= 359.95) panel->heading_deg = 0;  // not "360.0" at 0.1 deg
   panel->pitch_deg = dsrv->attitude.pitch * kRadToDeg;
   panel->roll_deg = dsrv->attitude.roll * kRadToDeg;
   panel->speed = dsrv->velocity_ned.norm();
@@ -253,7 +263,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
     renderer = std::make_unique<avalon::Renderer>(avalon::OffscreenContext::Loader(), o.msaa);
     overlay = std::make_unique<avalon::Overlay>(avalon::OffscreenContext::Loader());
     scene = std::make_unique<avalon::DemoScene>(std::string(AVALON_ASSETS_DIR) + "/meshes",
-                                                seabed_depth);
+                                                seabed_depth, session.SubmarineMeshPose());
     if (o.frames_dir.empty()) {
       writer = std::make_unique<avalon::VideoWriter>((out_dir / o.video_name).string(), o.width,
                                                      o.height, o.fps);
@@ -350,7 +360,8 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
   avalon::OffscreenContext context(o.width, o.height);
   avalon::Renderer renderer(avalon::OffscreenContext::Loader(), o.msaa);
   avalon::Overlay overlay(avalon::OffscreenContext::Loader());
-  avalon::DemoScene scene(std::string(AVALON_ASSETS_DIR) + "/meshes", scenario.seabed_depth);
+  avalon::DemoScene scene(std::string(AVALON_ASSETS_DIR) + "/meshes", scenario.seabed_depth,
+                          ScenarioSubmarinePose(scenario));
   scene.HideVehicles();
   std::unique_ptr<avalon::VideoWriter> writer;
   if (!o.no_video) {
@@ -401,12 +412,14 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
 int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_dir) {
   if (o.duration > 0) scenario.duration = o.duration;
   const double seabed_depth = scenario.seabed_depth;
+  Eigen::Isometry3d X_W_submarine = ScenarioSubmarinePose(scenario);
   std::unique_ptr<avalon::DemoSession> session;
   std::unique_ptr<avalon::DisListener> listener;
   if (o.dis_view) {
     listener = std::make_unique<avalon::DisListener>(ListenerSettings(o));
   } else {
     session = std::make_unique<avalon::DemoSession>(std::move(scenario));
+    X_W_submarine = session->SubmarineMeshPose();
   }
   std::ofstream telemetry;
   if (session) {
@@ -422,7 +435,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
   avalon::Renderer renderer(avalon::Window::Loader(), std::max(1, o.msaa));
   avalon::Overlay overlay(avalon::Window::Loader());
   window.AttachOverlay(&overlay);
-  avalon::DemoScene scene(std::string(AVALON_ASSETS_DIR) + "/meshes", seabed_depth);
+  avalon::DemoScene scene(std::string(AVALON_ASSETS_DIR) + "/meshes", seabed_depth, X_W_submarine);
   if (listener) scene.HideVehicles();
   avalon::UiState ui;
   avalon::ParseViewMode(o.view.c_str(), &ui.view);

@@ -1,48 +1,35 @@
 #include "demo_scene.h"
 
-#include <fstream>
+#include <cmath>
 
 #include "render/mesh.h"
 
 namespace avalon {
-namespace {
-
-bool FileExists(const std::string& path) { return std::ifstream(path).good(); }
-
-Eigen::Isometry3d Translation(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
-
-// The reference tower stands on the seabed abeam of the submarine's stern quarter, where the
-// render scene puts it (demo/render/docking_scene.cc).
-constexpr double kTowerX = -60.0, kTowerY = 45.0;
-
-}  // namespace
-
-DemoScene::DemoScene(const std::string& mesh_dir, double seabed_depth) {
+DemoScene::DemoScene(const std::string& mesh_dir, double seabed_depth,
+                     const Eigen::Isometry3d& X_W_submarine) {
   DockingSceneSettings settings;
   settings.mesh_dir = mesh_dir;
-  ids_ = BuildDockingScene(&scene_, settings);
-  dsrv_visual_ = ids_.dsrv;
-  // The asset generator writes the DSRV's render mesh as dsrv_render.off (dsrv_hull.off is the
-  // physics hull); the scene builder looks for dsrv.off, so draw the render mesh in its place.
-  const std::string dsrv_render = mesh_dir + "/dsrv_render.off";
-  if (!mesh_dir.empty() && !FileExists(mesh_dir + "/dsrv.off") && FileExists(dsrv_render)) {
-    const MeshId mesh = scene_.AddMesh(LoadMesh(dsrv_render));
-    dsrv_visual_ = scene_.AddObject(mesh, scene_.object(ids_.dsrv).material);
-    scene_.SetVisible(ids_.dsrv, false);
+  ids_ = BuildDockingScene(&scene_, settings, &used_primitives_);
+
+  // The scene builder lays the seabed, tower and seabed light out around its default submarine
+  // (bow to +x, seabed at its own depth). Carry that layout to the scenario's submarine: turn it
+  // about the vertical and move it across to the real boat, and put the seabed at the scenario's
+  // depth.
+  const Eigen::Isometry3d X_default = DefaultSubmarinePose();
+  const Eigen::Vector3d forward = X_W_submarine.linear().col(0);
+  const double yaw = std::atan2(forward.y(), forward.x());
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector2d shift =
+      X_W_submarine.translation().head<2>() - (T.linear() * X_default.translation()).head<2>();
+  const double dz = -seabed_depth - scene_.object(ids_.seabed).X_WO.translation().z();
+  T.translation() = Eigen::Vector3d(shift.x(), shift.y(), dz);
+  for (ObjectId id : {ids_.seabed, ids_.tower, ids_.light_post}) {
+    scene_.SetPose(id, T * scene_.object(id).X_WO);
   }
-  used_primitives_ = mesh_dir.empty() || dsrv_visual_ == ids_.dsrv;
-  for (const char* file : {"seabed.off", "submarine.off", "tower.off", "light.off"}) {
-    if (!FileExists(mesh_dir + "/" + file)) used_primitives_ = true;
-  }
-  scene_.SetPose(ids_.seabed, Translation(0, 0, -seabed_depth));
-  scene_.SetPose(ids_.tower, Translation(kTowerX, kTowerY, -seabed_depth));
 
   // Extra models for an instructor station's remote entities, hidden until used.
-  const RenderObject dsrv = scene_.object(dsrv_visual_);
+  const RenderObject dsrv = scene_.object(ids_.dsrv);
   const RenderObject submarine = scene_.object(ids_.submarine);
   const MeshId box = scene_.AddMesh(MakeBox(Eigen::Vector3f(2.0f, 1.0f, 1.0f)));
   Material grey;
@@ -55,14 +42,12 @@ DemoScene::DemoScene(const std::string& mesh_dir, double seabed_depth) {
   for (const auto* pool : {&remote_dsrvs_, &remote_submarines_, &remote_others_}) {
     for (ObjectId id : *pool) scene_.SetVisible(id, false);
   }
-  dsrv_pose_ = scene_.object(ids_.dsrv).X_WO;
-  submarine_pose_ = scene_.object(ids_.submarine).X_WO;
+  Place(scene_.object(ids_.dsrv).X_WO, X_W_submarine);
 }
 
 void DemoScene::PlaceDsrvModel(const Eigen::Isometry3d& X_W_dsrv) {
   // The floodlights hang on ids_.dsrv, so it moves with the drawn model even when hidden.
   PlaceDsrv(&scene_, ids_, X_W_dsrv);
-  scene_.SetPose(dsrv_visual_, X_W_dsrv);
   dsrv_pose_ = X_W_dsrv;
 }
 
@@ -73,7 +58,7 @@ void DemoScene::Place(const Eigen::Isometry3d& X_W_dsrv, const Eigen::Isometry3d
 }
 
 void DemoScene::HideVehicles() {
-  scene_.SetVisible(dsrv_visual_, false);
+  scene_.SetVisible(ids_.dsrv, false);
   scene_.SetVisible(ids_.lamps, false);
   scene_.SetVisible(ids_.submarine, false);
   for (const auto* pool : {&remote_dsrvs_, &remote_submarines_, &remote_others_}) {
@@ -96,7 +81,7 @@ int DemoScene::PlaceRemote(const std::vector<RemoteEntity>& entities, const Eige
     if (e.type == kDsrvEntityType) {
       if (dsrvs == 0) {
         PlaceDsrvModel(X);
-        scene_.SetVisible(dsrv_visual_, true);
+        scene_.SetVisible(ids_.dsrv, true);
         scene_.SetVisible(ids_.lamps, true);
         ++dsrvs;
       } else if (dsrvs <= kRemotePerKind) {

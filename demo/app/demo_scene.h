@@ -20,10 +20,11 @@ class DemoScene {
   /// Remote entities of each kind (DSRV, submarine, other) drawn at once.
   static constexpr std::size_t kRemotePerKind = 6;
 
-  /// Builds the scene from mesh_dir (primitives for missing meshes) with the seabed's top at
-  /// seabed_depth [m] below the surface (world z up, the surface at z = 0). Throws ConfigError if
-  /// a mesh file exists but cannot be read.
-  DemoScene(const std::string& mesh_dir, double seabed_depth);
+  /// Builds the scene from mesh_dir (primitives for missing meshes) around the submarine at mesh
+  /// pose X_W_submarine, with the seabed's top at seabed_depth [m] below the surface (world z up,
+  /// the surface at z = 0). Throws ConfigError if a mesh file exists but cannot be read.
+  DemoScene(const std::string& mesh_dir, double seabed_depth,
+            const Eigen::Isometry3d& X_W_submarine);
 
   /// Places the DSRV (with its lamps) and the submarine at their mesh-frame poses in W.
   void Place(const Eigen::Isometry3d& X_W_dsrv, const Eigen::Isometry3d& X_W_submarine);
@@ -47,7 +48,6 @@ class DemoScene {
 
   RenderScene scene_;
   DockingSceneIds ids_;
-  ObjectId dsrv_visual_ = 0;  // the object drawn for the DSRV (the render mesh when present)
   bool used_primitives_ = false;
   std::vector<ObjectId> remote_dsrvs_, remote_submarines_, remote_others_;
   Eigen::Isometry3d dsrv_pose_ = Eigen::Isometry3d::Identity();

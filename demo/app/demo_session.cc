@@ -196,8 +196,9 @@ void DemoSession::FillPanel(InstrumentPanel* panel) const {
   const Scenario& sc = runner_.scenario();
   panel->depth = s.depth;
   panel->altitude = sc.seabed_depth - s.depth;
-  double heading = s.attitude.yaw * kRadToDeg;
-  if (heading < 0) heading += 360.0;
+  // In [0, 360); a heading a hair west of north would print as "360.0" at the panel's 0.1 deg.
+  double heading = std::fmod(s.attitude.yaw * kRadToDeg + 360.0, 360.0);
+  if (heading >= 359.95) heading = 0;
   panel->heading_deg = heading;
   panel->pitch_deg = s.attitude.pitch * kRadToDeg;
   panel->roll_deg = s.attitude.roll * kRadToDeg;
