@@ -34,7 +34,7 @@ TEST(ThrustAllocator, ReproducesAnyWrenchTheThrustersCanMake) {
   EXPECT_LT((got.moment - desired.moment).norm(), 1e-9);
 }
 
-TEST(ThrustAllocator, IgnoresRollItCannotMakeAndScalesDownToTheLimits) {
+TEST(ThrustAllocator, IgnoresRollItCannotMakeAndClampsEachChannelToItsLimit) {
   ThrustAllocator allocator(DsrvChannels());
   Wrench roll;
   roll.moment = Vector3(1e4, 0, 0);
@@ -47,6 +47,10 @@ TEST(ThrustAllocator, IgnoresRollItCannotMakeAndScalesDownToTheLimits) {
   EXPECT_NEAR(std::max(std::abs(f[0]), std::abs(f[1])), 1.0, 1e-12);
   const Wrench got = allocator.Achieved(f);
   EXPECT_NEAR(got.force.z(), 4000, 1e-6);  // both vertical thrusters flat out
+  // A saturated heave demand leaves surge untouched.
+  huge.force.x() = 1000;
+  allocator.Allocate(huge, f);
+  EXPECT_NEAR(allocator.Achieved(f).force.x(), 1000, 1e-6);
 }
 
 // A neutrally buoyant body with diagonal mass, moving in the horizontal plane and heave, under

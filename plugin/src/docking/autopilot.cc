@@ -46,9 +46,8 @@ void ThrustAllocator::Allocate(const Wrench& desired, double* fractions) const {
   const Vector6 tau = desired.ToVector();
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxChannels, 1> f(n);
   f.noalias() = pinv_ * tau;
-  const double peak = f.cwiseAbs().maxCoeff();
-  if (peak > 1.0) f /= peak;
-  for (int i = 0; i < n; ++i) fractions[i] = std::isfinite(f(i)) ? f(i) : 0.0;
+  for (int i = 0; i < n; ++i)
+    fractions[i] = std::isfinite(f(i)) ? std::clamp(f(i), -1.0, 1.0) : 0.0;
 }
 
 Wrench ThrustAllocator::Achieved(const double* fractions) const {
@@ -106,6 +105,7 @@ void Autopilot::SetStation(const Vector3& position_ned, double heading) {
 
 void Autopilot::SetLanding(const SeatTarget& seat) {
   mode_ = GuidanceMode::kLanding;
+  integrate_always_ = false;
   seat_ = seat;
   landing_heading_ = seat.attitude.yaw;
   stage_ = 0;
@@ -144,21 +144,26 @@ void Autopilot::StationControl(double dt, const AutopilotInputs& in, const Vecto
   // The reference moves towards the goal at a limited speed (plus the goal's own motion).
   if (!reference_valid_) {
     reference_ned_ = p_ned;
+    reference_velocity_.setZero();
     reference_valid_ = true;
   }
-  // It slows down towards the goal so that it can stop there: v ≤ √(2 a d).
+  // The reference accelerates and brakes at a bounded rate, so that a heavy vehicle on small
+  // thrusters can follow it: towards the goal at up to √(2 a d), never faster than max_speed.
+  const double accel = settings_.reference_deceleration;
   reference_ned_ += goal_velocity_ned * dt;
-  const double distance = (goal_ned - reference_ned_).norm();
-  const double speed =
-      std::min(max_speed, std::sqrt(2.0 * settings_.reference_deceleration * distance));
-  const Vector3 step = ClampNorm(goal_ned - reference_ned_, speed * dt);
-  reference_ned_ += step;
-  const Vector3 v_ref = goal_velocity_ned + step / std::max(dt, 1e-9);
+  const Vector3 to_goal = goal_ned - reference_ned_;
+  const double distance = to_goal.norm();
+  const double speed = std::min(max_speed, std::sqrt(2.0 * accel * distance));
+  const Vector3 wanted = distance > 1e-9 ? Vector3(to_goal * (speed / distance)) : Vector3::Zero();
+  reference_velocity_ += ClampNorm(wanted - reference_velocity_, accel * dt);
+  reference_ned_ += ClampNorm(reference_velocity_ * dt, distance);
+  const Vector3 v_ref = goal_velocity_ned + reference_velocity_;
   // PID with critical damping: a = ωn² e + 2ζωn ė + ωn²/T_i ∫e, scaled by the vehicle's mass
   // (rigid body and added) along each body axis.
   const Vector3 e = reference_ned_ - p_ned;
-  // Integrate only near the reference, so the transit does not wind the integrator up.
-  if (e.norm() < settings_.integral_zone) integral_ += e * dt;
+  // Integrate once the reference has arrived (or on the slow final descent), so the transit
+  // does not wind the integrator up.
+  if (integrate_always_ || (goal_ned - reference_ned_).norm() < 1e-6) integral_ += e * dt;
   const double limit = settings_.integral_limit * settings_.integral_time;
   integral_ = integral_.cwiseMax(-limit).cwiseMin(limit);
   const Vector3 a_ned =
@@ -186,6 +191,7 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
   const double zeta = settings_.damping_ratio;
   bool active = true;
   bool compensate = true;
+  bool compensate_moment = true;  // only while pitch and yaw are controlled
   switch (mode_) {
     case GuidanceMode::kOff:
       active = false;
@@ -225,9 +231,14 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
     case GuidanceMode::kDepart: {
       out->roll_target = seat_.attitude.roll;
       out->pitch_target = seat_.attitude.pitch;
+      // The guidance moves O to where it is when the rim is on its goal at the target attitude:
+      // steering the rim itself would couple roll (which no thruster controls) into sway.
+      const Vector3 rim_target_ned = RotationFromEuler(seat_.attitude) * in.rim_S;
       const Vector3 hover = seat_.center_ned + settings_.standoff * seat_.normal_ned;
+      const Vector3 hover_O = hover - rim_target_ned;
+      const Vector3 seat_O = seat_.center_ned - rim_target_ned;
       if (mode_ == GuidanceMode::kDepart) {
-        StationControl(dt, in, in.rim_S, hover, seat_.velocity_ned, landing_heading_,
+        StationControl(dt, in, Vector3::Zero(), hover_O, seat_.velocity_ned, landing_heading_,
                        seat_.attitude.pitch, true, settings_.ascent_speed, &tau);
         break;
       }
@@ -239,31 +250,40 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
         break;
       }
       if (stage_ == 0) {
-        StationControl(dt, in, in.rim_S, hover, seat_.velocity_ned, landing_heading_,
+        StationControl(dt, in, Vector3::Zero(), hover_O, seat_.velocity_ned, landing_heading_,
                        seat_.attitude.pitch, true, settings_.transit_speed, &tau);
-        const Vector3 rim_ned = s.position_ned + s.R_NS * in.rim_S;
         const bool captured =
-            (rim_ned - hover).norm() < settings_.capture_radius &&
+            (s.position_ned - hover_O).norm() < settings_.capture_radius &&
             std::abs(WrapAngle(landing_heading_ - s.attitude.yaw)) < settings_.capture_heading &&
             std::abs(s.attitude.roll - seat_.attitude.roll) < settings_.capture_attitude &&
             std::abs(s.attitude.pitch - seat_.attitude.pitch) < settings_.capture_attitude;
         captured_for_ = captured ? captured_for_ + dt : 0;
         if (captured_for_ >= settings_.capture_time) stage_ = 1;
       } else if (stage_ == 1) {
-        StationControl(dt, in, in.rim_S, seat_.center_ned, seat_.velocity_ned, landing_heading_,
+        integrate_always_ = true;
+        StationControl(dt, in, Vector3::Zero(), seat_O, seat_.velocity_ned, landing_heading_,
                        seat_.attitude.pitch, true, settings_.descent_speed, &tau);
         if (in.rim_contact) stage_ = 2;
       } else {
-        // Touched down: hold the rim over the seat centre, press along the normal.
-        StationControl(dt, in, in.rim_S, seat_.center_ned, seat_.velocity_ned, landing_heading_,
-                       seat_.attitude.pitch, true, settings_.descent_speed, &tau);
+        // Touched down: friction holds the rim where it landed. Press along the normal, and keep
+        // only the integrator's estimate of the current's drag across it (frozen): a sideways
+        // correction from the hull axis would heel the DSRV about its rim and open the gap.
+        integrate_always_ = false;
         const Vector3 n_S = s.R_NS.transpose() * seat_.normal_ned;
+        // Heading still held: differential sway thrust makes no net side force, so no heel.
+        const double yaw_moment =
+            in.mass_matrix(5, 5) *
+            (wa * wa * WrapAngle(landing_heading_ - s.attitude.yaw) - 2 * zeta * wa * s.nu(5));
+        const Vector3 a_bias_S =
+            s.R_NS.transpose() * (wn * wn / settings_.integral_time * integral_);
+        tau = Wrench();
+        tau.force = in.mass_matrix.topLeftCorner<3, 3>() * a_bias_S;
         tau.force -= tau.force.dot(n_S) * n_S;
         tau.force -= settings_.press_force * n_S;
-        // The rim rests on the seat now: let it settle flat rather than fight it in pitch.
-        tau.moment.y() = 0;
-        const Vector3 n_ned = seat_.normal_ned;
-        integral_ -= integral_.dot(n_ned) * n_ned;
+        tau.moment.z() = yaw_moment;
+        // Leave the hydrostatic righting moment alone: cancelling it without a pitch loop
+        // would let the DSRV tip over about the rim.
+        compensate_moment = false;
       }
       break;
     }
@@ -271,8 +291,10 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
   if (compensate && active) {
     const Wrench restoring = Restoring(in);
     tau.force -= restoring.force;
-    tau.moment.y() -= restoring.moment.y();
-    tau.moment.z() -= restoring.moment.z();
+    if (compensate_moment) {
+      tau.moment.y() -= restoring.moment.y();
+      tau.moment.z() -= restoring.moment.z();
+    }
   }
   if (!active) tau = Wrench();
   out->desired = tau;

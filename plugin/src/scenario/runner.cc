@@ -6,7 +6,6 @@
 #include <ostream>
 #include <stdexcept>
 
-#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
@@ -63,7 +62,6 @@ struct ScenarioRunner::Impl {
   btConvexShape* sub_hull = nullptr;
   btConvexShape* sub_sail = nullptr;
   btVoronoiSimplexSolver simplex;
-  btGjkEpaPenetrationDepthSolver epa;
 
   std::vector<Channel> channels;
   std::vector<TrimSystem*> trims;
@@ -75,7 +73,9 @@ struct ScenarioRunner::Impl {
   Eigen::Vector2d trim_integral = Eigen::Vector2d::Zero();
   int rim_contacts = 0;
   double rim_impulse = 0;
+  double hull_distance = 1e300;  // deepest hull-hull manifold point this substep [m]
   bool refused = false;
+  bool match_attitude = true;
 };
 
 ScenarioRunner::ScenarioRunner(Scenario scenario)
@@ -301,6 +301,17 @@ Vector3 ScenarioRunner::seat_center_W() const {
 
 Vector3 ScenarioRunner::seat_normal_W() const { return submarine_pose().R_WB * Vector3(0, 0, -1); }
 
+SeatTarget ScenarioRunner::CurrentSeat() const {
+  const NedFrame& ned = water_->ned();
+  SeatTarget seat;
+  seat.center_ned = ned.PositionNed(seat_center_W());
+  seat.normal_ned = ned.R_WN().transpose() * seat_normal_W();
+  seat.velocity_ned = sub_model_->VelocityNed();
+  seat.attitude = sub_model_->motion().attitude;
+  if (!impl_->match_attitude) seat.attitude.roll = seat.attitude.pitch = 0;
+  return seat;
+}
+
 void ScenarioRunner::SetTelemetry(std::ostream* csv) {
   telemetry_ = csv;
   if (telemetry_) WriteTelemetryHeader();
@@ -308,7 +319,6 @@ void ScenarioRunner::SetTelemetry(std::ostream* csv) {
 
 void ScenarioRunner::ApplyTimeline() {
   Impl& m = *impl_;
-  const NedFrame& ned = water_->ned();
   while (next_event_ < scenario_.timeline.size() &&
          scenario_.timeline[next_event_].time <= time_ + 0.5 * substep_) {
     const TimelineEntry& e = scenario_.timeline[next_event_++];
@@ -326,11 +336,8 @@ void ScenarioRunner::ApplyTimeline() {
         for (size_t i = 0; i < scenario_.submarine.seats.size(); ++i) {
           if (scenario_.submarine.seats[i].name == e.seat) target_seat_ = int(i);
         }
-        SeatTarget seat;
-        seat.center_ned = ned.PositionNed(seat_center_W());
-        seat.normal_ned = ned.R_WN().transpose() * seat_normal_W();
-        seat.velocity_ned = sub_model_->VelocityNed();
-        seat.attitude = sub_model_->motion().attitude;
+        m.match_attitude = e.match_attitude;
+        const SeatTarget seat = CurrentSeat();
         const double list = std::abs(seat.attitude.roll), trim = std::abs(seat.attitude.pitch);
         const double margin = autopilot_->settings().capture_attitude;
         if (list > m.roll_authority + margin || trim > m.pitch_authority + margin) {
@@ -411,13 +418,7 @@ void ScenarioRunner::UpdateControls() {
   in.sealed = phase == MatingPhase::kSealed || phase == MatingPhase::kTransfer ||
               phase == MatingPhase::kFlooding;
   if (autopilot_->mode() == GuidanceMode::kLanding) {
-    SeatTarget seat;
-    const NedFrame& ned = water_->ned();
-    seat.center_ned = ned.PositionNed(seat_center_W());
-    seat.normal_ned = ned.R_WN().transpose() * seat_normal_W();
-    seat.velocity_ned = sub_model_->VelocityNed();
-    seat.attitude = sub_model_->motion().attitude;
-    autopilot_->UpdateSeat(seat);
+    autopilot_->UpdateSeat(CurrentSeat());
     if (phase == MatingPhase::kReleased) autopilot_->SetDepart();
   }
   autopilot_->Update(substep_, in, &controls_);
@@ -460,6 +461,7 @@ void ScenarioRunner::ReadContacts() {
   Impl& m = *impl_;
   m.rim_contacts = 0;
   m.rim_impulse = 0;
+  m.hull_distance = 1e300;
   double impulse = 0;
   const int seat_child = m.seat_first + target_seat_;
   btDispatcher* dispatcher = world_->getDispatcher();
@@ -482,7 +484,10 @@ void ScenarioRunner::ReadContacts() {
         ++m.rim_contacts;
         m.rim_impulse += double(pt.getAppliedImpulse());
       }
-      if (dsrv_child == 0 && sub_child < m.seat_first) hull_contact_ = true;
+      if (dsrv_child == 0 && sub_child < m.seat_first) {
+        hull_contact_ = true;
+        m.hull_distance = std::min(m.hull_distance, double(pt.getDistance()));
+      }
     }
   }
   peak_impulse_ = std::max(peak_impulse_, impulse);
@@ -519,20 +524,23 @@ void ScenarioRunner::Step() {
   mating_->Update(time_, substep_, g);
   min_rim_height_ = std::min(min_rim_height_, mating_->rim_height());
 
-  // Hull clearance: GJK/EPA between the DSRV's hull capsule and the submarine's hull and sail.
+  // Hull clearance: GJK between the DSRV's hull capsule and the submarine's hull and sail while
+  // apart; once they touch, the deepest contact point (negative: penetration).
   const btTransform X_dsrv =
       dsrv_body_->getWorldTransform() * impl_->dsrv_shape->getChildTransform(0);
   double clearance = 1e300;
   for (int child = 0; child < 2; ++child) {
     btConvexShape* shape = child == 0 ? m.sub_hull : m.sub_sail;
-    btGjkPairDetector gjk(m.dsrv_hull, shape, &m.simplex, &m.epa);
+    btGjkPairDetector gjk(m.dsrv_hull, shape, &m.simplex, nullptr);
     btGjkPairDetector::ClosestPointInput input;
     input.m_transformA = X_dsrv;
     input.m_transformB = sub_body_->getWorldTransform() * m.sub_shape->getChildTransform(child);
     btPointCollector result;
     gjk.getClosestPoints(input, result, nullptr);
-    if (result.m_hasResult) clearance = std::min(clearance, double(result.m_distance));
+    if (result.m_hasResult)
+      clearance = std::min(clearance, std::max(0.0, double(result.m_distance)));
   }
+  if (m.hull_distance < kContactDistance) clearance = std::min(clearance, m.hull_distance);
   clearance_ = clearance;
   min_clearance_ = std::min(min_clearance_, clearance);
 
@@ -551,7 +559,8 @@ void ScenarioRunner::WriteTelemetryHeader() {
   std::ostream& o = *telemetry_;
   o << "time,phase,guidance,stage,north,east,down,roll,pitch,yaw,u,v,w,p,q,r,u_r,v_r,w_r,"
        "mass,sub_north,sub_east,sub_down,sub_yaw,sub_speed,rim_height,tilt,offset,"
-       "rim_contacts,rim_impulse,skirt_water,skirt_dp,hold_down,leak,clearance";
+       "rim_contacts,rim_impulse,skirt_water,skirt_dp,hold_down,leak,clearance,"
+       "tau_x,tau_y,tau_z,tau_k,tau_m,tau_n";
   for (const std::string& name : channel_names_) o << ",f_" << name;
   for (const TrimSystem* t : impl_->trims) o << ",trim_" << t->name();
   o << "\n";
@@ -591,6 +600,8 @@ void ScenarioRunner::WriteTelemetryRow() {
   put(mating_->HoldDownForce());
   put(mating_->seal().leak_rate);
   put(clearance_);
+  for (int i = 0; i < 3; ++i) put(controls_.desired.force(i));
+  for (int i = 0; i < 3; ++i) put(controls_.desired.moment(i));
   for (size_t i = 0; i < channel_names_.size() && n < 3800; ++i) put(controls_.fractions[i]);
   for (const TrimSystem* t : impl_->trims) {
     if (n < 3800) put(t->forward_fraction());

@@ -162,7 +162,6 @@ void ReadAutopilot(const ConfigTable& t, AutopilotSettings* a) {
   a->damping_ratio = Positive(t, "damping_ratio", a->damping_ratio);
   a->integral_time = Positive(t, "integral_time", a->integral_time);
   a->integral_limit = NonNegative(t, "integral_limit", a->integral_limit);
-  a->integral_zone = Positive(t, "integral_zone", a->integral_zone);
   a->reference_deceleration = Positive(t, "reference_deceleration", a->reference_deceleration);
   a->speed_gain = Positive(t, "speed_gain", a->speed_gain);
   a->transit_speed = Positive(t, "transit_speed", a->transit_speed);
@@ -215,6 +214,7 @@ TimelineEntry ReadEntry(const ConfigTable& t, const SubmarineSpec& sub) {
       const bool known = std::any_of(sub.seats.begin(), sub.seats.end(),
                                      [&](const SeatSpec& s) { return s.name == e.seat; });
       if (!known) t.Fail("seat", "the submarine has no seat '" + e.seat + "'");
+      e.match_attitude = t.GetBool("match_attitude", true);
     } else if (goal == "depart") {
       e.kind = TimelineEntry::Kind::kGoalDepart;
     } else {

@@ -33,8 +33,8 @@ struct ThrusterChannel {
 };
 
 /// Least-squares thrust allocation τ = B f (Fossen 2011 §12.3, unweighted pseudo-inverse), with
-/// f the thrust of each channel as a fraction of its maximum; the whole vector is scaled down when
-/// a channel would saturate, so the wrench keeps its direction.
+/// f the thrust of each channel as a fraction of its maximum, each clamped to [-1, 1] on its own
+/// (a saturated heave demand does not starve surge).
 class ThrustAllocator {
  public:
   static constexpr int kMaxChannels = 16;
@@ -80,19 +80,18 @@ struct AutopilotSettings {
   double position_bandwidth = 0.3;       ///< ω_n of the translational loops [rad/s]
   double attitude_bandwidth = 0.4;       ///< ω_n of the yaw and pitch loops [rad/s]
   double damping_ratio = 1.0;            ///< ζ of every loop
-  double integral_time = 25.0;           ///< T_i of the translational integrators [s]
-  double integral_limit = 0.3;           ///< |∫e|/T_i bound per axis [m]: anti-windup
-  double integral_zone = 0.5;            ///< integrate only within this of the reference [m]
-  double reference_deceleration = 0.02;  ///< the reference slows at this towards a goal [m/s^2]
+  double integral_time = 15.0;           ///< T_i of the translational integrators [s]
+  double integral_limit = 0.2;           ///< |∫e|/T_i bound per axis [m]: anti-windup
+  double reference_deceleration = 0.02;  ///< the reference's acceleration and braking [m/s^2]
   double speed_gain = 0.5;               ///< surge speed-hold gain [1/s]
   double transit_speed = 0.6;            ///< speed of the guidance reference when far [m/s]
   double standoff = 2.5;                 ///< hover point: rim this far above the seat [m]
-  double capture_radius = 0.15;          ///< rim within this of the hover point to descend [m]
+  double capture_radius = 0.08;          ///< rim within this of the hover point to descend [m]
   double capture_heading = 0.035;        ///< heading within this to descend [rad]
   double capture_attitude = 0.026;       ///< roll and pitch within this of the target [rad]
   double capture_time = 3.0;             ///< all of that held this long [s]
   double descent_speed = 0.15;           ///< along the seat normal [m/s]
-  double press_force = 3000.0;           ///< after touch-down, push the skirt onto the seat [N]
+  double press_force = 1500.0;           ///< after touch-down, push the skirt onto the seat [N]
   double ascent_speed = 0.25;            ///< Depart [m/s]
 };
 
@@ -160,7 +159,9 @@ class Autopilot {
   double captured_for_ = 0;
   bool reference_valid_ = false;
   Vector3 reference_ned_ = Vector3::Zero();  ///< moving reference of the controlled point
-  Vector3 integral_ = Vector3::Zero();       ///< ∫ position error, NED [m·s]
+  Vector3 reference_velocity_ = Vector3::Zero();
+  bool integrate_always_ = false;
+  Vector3 integral_ = Vector3::Zero();  ///< ∫ position error, NED [m·s]
   double depth_integral_ = 0;
 };
 

@@ -61,7 +61,7 @@ struct SkirtSettings {
   /// Discharge coefficient of the rim gap and of the flood valve (sharp-edged orifice).
   double discharge_coefficient = 0.61;
   /// Local gaps up to this size are taken up by the compressed gasket [m].
-  double gasket_compliance = 0.004;
+  double gasket_compliance = 0.01;
   /// Leak gap that remains under a perfectly seated gasket [m].
   double residual_gap = 2e-5;
   /// Flow area of the flood valve [m^2].
@@ -70,7 +70,7 @@ struct SkirtSettings {
 
 struct MatingSettings {
   SkirtSettings skirt;
-  double tilt_tolerance = 0.035;     ///< skirt axis to seat normal [rad] (2°)
+  double tilt_tolerance = 0.0087;    ///< skirt axis to seat normal [rad] (0.5°)
   double offset_tolerance = 0.10;    ///< rim centre to seat centre, in the seat plane [m]
   double seat_hold_time = 2.0;       ///< alignment held this long before SEATED [s]
   double contact_loss_time = 0.5;    ///< CONTACT ends after this long without contact [s]

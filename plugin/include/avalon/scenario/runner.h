@@ -121,6 +121,7 @@ class ScenarioRunner {
   void MoveSubmarine();
   void ReadContacts();
   void UpdateControls();
+  SeatTarget CurrentSeat() const;
   void WriteTelemetryHeader();
   void WriteTelemetryRow();
 

@@ -88,8 +88,9 @@ struct TimelineEntry {
   HoldGoal hold;
   Vector3 position_ned = Vector3::Zero();
   double heading = 0;
-  std::string seat;  ///< for kGoalLand
-  std::string name;  ///< actuator for kThruster / kTrim
+  std::string seat;            ///< for kGoalLand
+  bool match_attitude = true;  ///< kGoalLand: trim to the seat's list and trim (false: level)
+  std::string name;            ///< actuator for kThruster / kTrim
   double value = 0;
   std::string action;                      ///< for kMating
   Vector3 velocity_ned = Vector3::Zero();  ///< for kCurrent
