@@ -37,6 +37,14 @@ if(AVALON_BUILD_TESTS)
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_window
       -DMODE=window
       -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_smoke.cmake)
+  # A NaN flag and a malformed scenario file give exit status 2 and a message naming the problem.
+  add_test(NAME AvalonDemo.RejectsNonFiniteFlagsAndMalformedScenarios
+    COMMAND ${CMAKE_COMMAND}
+      -DDEMO=$<TARGET_FILE:avalon-demo>
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_badinput
+      -DMODE=badinput
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_smoke.cmake)
   set_tests_properties(AvalonDemo.HeadlessRunWritesFramesTelemetryAndSummary
-    AvalonDemo.WindowRunUnderXvfbWritesSummary PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIPPED:")
+    AvalonDemo.WindowRunUnderXvfbWritesSummary
+    AvalonDemo.RejectsNonFiniteFlagsAndMalformedScenarios PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()

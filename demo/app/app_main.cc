@@ -515,6 +515,17 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
 }  // namespace
 
 int main(int argc, char** argv) {
+  // CLI11's range checks let "nan" through (every comparison with NaN is false).
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(value)) {
+          return "not a finite number: " + text;
+        }
+        return {};
+      },
+      "FINITE");
   Options o;
   o.scenario = std::string(AVALON_ASSETS_DIR) + "/scenarios/aligned_approach.toml";
   CLI::App app{
@@ -545,18 +556,22 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(16, 8192))
       ->capture_default_str();
   app.add_option("--fps", o.fps, "video frames per second")
+      ->check(finite)
       ->check(CLI::Range(1.0, 240.0))
       ->capture_default_str();
   app.add_option("--duration", o.duration,
                  "simulate this long [s] (default: the scenario's; --dis-view: listen this long, "
                  "default 30 s)")
+      ->check(finite)
       ->check(CLI::PositiveNumber);
   app.add_option("--time-lapse", o.time_lapse,
                  "simulated seconds per second of video (default: fit the run into 20 s)")
+      ->check(finite)
       ->check(CLI::Range(0.01, 1000.0));
   app.add_option("--time-scale", o.time_scale,
                  "window: simulated seconds per wall second at start; with --dis-send headless, "
                  "the pace of the simulation")
+      ->check(finite)
       ->check(CLI::Range(1.0 / 16, 64.0))
       ->capture_default_str();
   app.add_option("--view", o.view, "camera: top, side, dsrv, chase or orbit")
@@ -564,10 +579,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--snapshot", o.snapshots,
                  "headless: also save the frame at this simulated time [s] as a PNG (repeatable)")
+      ->check(finite)
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--grid", o.grid, "show the thesis's reference grid around the DSRV");
   app.add_flag("--no-instruments", o.no_instruments, "hide the instrument panel");
   app.add_option("--ui-scale", o.ui_scale, "instrument panel scale (default: by frame height)")
+      ->check(finite)
       ->check(CLI::Range(0.25, 4.0));
   app.add_option("--msaa", o.msaa, "multisample anti-aliasing samples (1: off; costly headless)")
       ->check(CLI::Range(1, 16))

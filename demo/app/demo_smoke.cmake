@@ -1,14 +1,35 @@
-# Smoke test of avalon-demo, run by ctest as `cmake -DDEMO=<exe> -DOUT=<dir> -DMODE=headless|window
-# -P demo_smoke.cmake`. Runs a 3 s piece of the aligned docking scenario and checks what it wrote:
-# the frames (headless), the telemetry CSV and the summary, which must say that the scenario was
-# the aligned approach, that 3 s were simulated, that the DSRV is still free (it starts 25 m
-# astern of the seat) and so the scenario failed (its criterion is SEALED within 140 s), with
-# exit status 1.
+# Smoke test of avalon-demo, run by ctest as
+#   cmake -DDEMO=<exe> -DOUT=<dir> -DMODE=headless|window|badinput -P demo_smoke.cmake
+# headless/window: runs a 3 s piece of the aligned docking scenario and checks what it wrote: the
+# frames (headless), the telemetry CSV and the summary, which must say that the scenario was the
+# aligned approach, that 3 s were simulated, that the DSRV is still free (it starts well astern of
+# and above the seat) and so the scenario failed (its criterion is SEALED within 140 s), with exit
+# status 1. badinput: a NaN flag and a malformed scenario file are refused with exit status 2.
 if(NOT DEMO OR NOT OUT OR NOT MODE)
-  message(FATAL_ERROR "usage: cmake -DDEMO=<avalon-demo> -DOUT=<dir> -DMODE=headless|window -P ${CMAKE_SCRIPT_MODE_FILE}")
+  message(FATAL_ERROR "usage: cmake -DDEMO=<avalon-demo> -DOUT=<dir> -DMODE=headless|window|badinput -P ${CMAKE_SCRIPT_MODE_FILE}")
 endif()
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
+
+if(MODE STREQUAL "badinput")
+  # A non-finite flag and a malformed scenario file: exit status 2 and a message naming the problem.
+  execute_process(COMMAND "${DEMO}" --headless --fps nan --output-dir "${OUT}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  string(FIND "${out}${err}" "not a finite number: nan" at)
+  if(rc EQUAL 0 OR at LESS 0)
+    message(FATAL_ERROR "--fps nan: exit status ${rc}, output:\n${out}${err}")
+  endif()
+  file(WRITE "${OUT}/bad.toml" "name = \"bad\"\nduration = -5.0\n")
+  execute_process(COMMAND "${DEMO}" --headless --scenario "${OUT}/bad.toml" --output-dir "${OUT}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  string(FIND "${err}" "bad.toml" names_file)
+  string(FIND "${err}" "duration" names_field)
+  if(NOT rc EQUAL 2 OR names_file LESS 0 OR names_field LESS 0)
+    message(FATAL_ERROR "malformed scenario: exit status ${rc}, stderr:\n${err}")
+  endif()
+  message("avalon-demo rejects bad input:\n${err}")
+  return()
+endif()
 
 set(common --duration 3 --width 160 --height 96 --output-dir "${OUT}" --quiet)
 if(MODE STREQUAL "headless")
@@ -23,7 +44,7 @@ elseif(MODE STREQUAL "window")
   set(command "${XVFB_RUN}" -a -s "-screen 0 640x480x24" "${DEMO}" --window --exit-at-end
       --time-scale 8 ${common})
 else()
-  message(FATAL_ERROR "MODE must be headless or window, not '${MODE}'")
+  message(FATAL_ERROR "MODE must be headless, window or badinput, not '${MODE}'")
 endif()
 
 execute_process(COMMAND ${command} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
