@@ -1,0 +1,212 @@
+// Scenario files and the runner: bad input is reported with file, line and field; each scenario
+// of assets/scenarios meets its own pass/fail criteria; and the checks are asserted on
+// the summaries directly, so a change to a criterion in a file cannot hide a regression.
+#include "avalon/scenario/scenario.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "avalon/error.h"
+#include "avalon/scenario/runner.h"
+
+namespace avalon {
+namespace {
+
+const std::string kScenarios = AVALON_ASSETS_DIR "/scenarios/";
+const std::string kVehicle = AVALON_ASSETS_DIR "/vehicles/dsrv.toml";
+
+ScenarioSummary RunScenario(const std::string& file, std::string* telemetry = nullptr) {
+  ScenarioRunner runner(LoadScenario(kScenarios + file));
+  std::ostringstream csv;
+  if (telemetry) runner.SetTelemetry(&csv);
+  runner.Run();
+  if (telemetry) *telemetry = csv.str();
+  return runner.Summary();
+}
+
+std::string Minimal(const std::string& extra) {
+  return "name = \"t\"\nduration = 1.0\n[dsrv]\nvehicle = \"" + kVehicle + "\"\n" + extra;
+}
+
+void ExpectConfigError(const std::string& text, int line, const std::string& field) {
+  try {
+    ParseScenario(text, "test.toml");
+    FAIL() << "no error for field " << field;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "test.toml");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_NE(e.field().find(field), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioFile, RejectsAMisspeltFieldWithFileLineAndField) {
+  ExpectConfigError(Minimal("hull_lenght = 15.0\n"), 5, "hull_lenght");
+}
+
+TEST(ScenarioFile, RejectsAnUnknownGoalAndAnUnknownSeat) {
+  ExpectConfigError(Minimal("[[timeline]]\ntime = 0.0\ngoal = \"fly\"\n"), 7, "goal");
+  ExpectConfigError(Minimal("[[timeline]]\ntime = 0.0\ngoal = \"land\"\nseat = \"bow\"\n"), 8,
+                    "seat");
+}
+
+TEST(ScenarioFile, RejectsNonsenseNumbers) {
+  ExpectConfigError(Minimal("[mating]\nimposed_gap = -0.01\n"), 6, "imposed_gap");
+  ExpectConfigError("name = \"t\"\nduration = -1.0\n[dsrv]\nvehicle = \"x\"\n", 2, "duration");
+  ExpectConfigError(Minimal("[criteria]\nreach = \"DOCKED\"\n"), 6, "reach");
+  ExpectConfigError(Minimal("[[timeline]]\ntime = 0.0\ncommand = \"thruster\"\nname = \"a\"\n"
+                            "value = nan\n"),
+                    9, "value");
+}
+
+TEST(ScenarioFile, SortsTheTimelineByTimeKeepingFileOrderOfTies) {
+  const Scenario s =
+      ParseScenario(Minimal("[[timeline]]\ntime = 5.0\ngoal = \"off\"\n[[timeline]]\ntime = 1.0\n"
+                            "goal = \"depart\"\n[[timeline]]\ntime = 5.0\ngoal = \"land\"\n"),
+                    "test.toml");
+  ASSERT_EQ(s.timeline.size(), 3u);
+  EXPECT_EQ(s.timeline[0].kind, TimelineEntry::Kind::kGoalDepart);
+  EXPECT_EQ(s.timeline[1].kind, TimelineEntry::Kind::kGoalOff);
+  EXPECT_EQ(s.timeline[2].kind, TimelineEntry::Kind::kGoalLand);
+}
+
+TEST(ScenarioFile, RunnerNamesAThrusterTheVehicleLacks) {
+  const Scenario s = ParseScenario(
+      Minimal("[[timeline]]\ntime = 0.0\ncommand = \"thruster\"\nname = \"warp\"\nvalue = 1.0\n"),
+      "test.toml");
+  try {
+    ScenarioRunner runner(s);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_NE(std::string(e.what()).find("warp"), std::string::npos);
+  }
+}
+
+class AssetScenario : public testing::TestWithParam<const char*> {};
+
+TEST_P(AssetScenario, MeetsItsOwnCriteria) {
+  const ScenarioSummary r = RunScenario(GetParam());
+  std::ostringstream text;
+  WriteSummary(r, text);
+  EXPECT_TRUE(r.passed) << text.str();
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, AssetScenario,
+                         testing::Values("aligned_approach.toml", "cross_current.toml",
+                                         "hard_landing.toml", "hull_collision.toml",
+                                         "listed_30deg.toml", "misaligned_10deg.toml",
+                                         "release_and_depart.toml", "rim_gap_5cm.toml"));
+
+TEST(DockingScenario, AlignedApproachSealsWithinItsExpectedTime) {
+  const ScenarioSummary r = RunScenario("aligned_approach.toml");
+  const double sealed = r.phase_times[int(MatingPhase::kSealed)];
+  ASSERT_GT(sealed, 0);
+  EXPECT_LT(sealed, 140.0);
+  EXPECT_FALSE(r.hard_landing);
+  EXPECT_FALSE(r.mating_failed);
+  // Every phase up to SEALED, in order.
+  for (int p = 1; p <= int(MatingPhase::kSealed); ++p) {
+    EXPECT_GE(r.phase_times[p], r.phase_times[p - 1]);
+  }
+}
+
+TEST(DockingScenario, TenDegreeMisalignmentFailsToDewaterAndSaysWhy) {
+  const ScenarioSummary r = RunScenario("misaligned_10deg.toml");
+  EXPECT_LT(r.phase_times[int(MatingPhase::kSealed)], 0);
+  EXPECT_TRUE(r.mating_failed);
+  EXPECT_NE(r.mating_failure.find("cannot dewater"), std::string::npos);
+  EXPECT_NE(r.mating_failure.find("tilt"), std::string::npos) << r.mating_failure;
+}
+
+TEST(DockingScenario, FiveCentimetreRimGapFailsToDewaterAndSaysWhy) {
+  const ScenarioSummary r = RunScenario("rim_gap_5cm.toml");
+  EXPECT_GE(r.phase_times[int(MatingPhase::kDewatering)], 0);
+  EXPECT_LT(r.phase_times[int(MatingPhase::kSealed)], 0);
+  EXPECT_NE(r.mating_failure.find("cannot dewater"), std::string::npos);
+  EXPECT_NE(r.mating_failure.find("leaks"), std::string::npos) << r.mating_failure;
+}
+
+TEST(DockingScenario, LandingFasterThanThreeTenthsIsFlaggedHardWithItsImpulse) {
+  const ScenarioSummary r = RunScenario("hard_landing.toml");
+  EXPECT_TRUE(r.hard_landing);
+  EXPECT_GT(r.landing_speed, 0.3);
+  // The impulse stops the DSRV's normal velocity: of the order of its Bullet mass times the
+  // landing speed (37 t dry plus the absorbed heave added mass, 0.3-0.5 m/s).
+  EXPECT_GT(r.landing_impulse, 1e4);
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_NE(r.events.front().Reason().find("HARD LANDING"), std::string_view::npos);
+}
+
+TEST(DockingScenario, HalfKnotCrossCurrentStillSealsUnderTheAutopilot) {
+  const ScenarioSummary r = RunScenario("cross_current.toml");
+  EXPECT_GT(r.phase_times[int(MatingPhase::kSealed)], 0);
+  EXPECT_FALSE(r.hard_landing);
+}
+
+TEST(DockingScenario, ThirtyDegreeListBeyondTheTrimFailsWithTheReason) {
+  // dsrv.toml has a fore-and-aft trim only: a list cannot be matched, and the run says so.
+  const ScenarioSummary r = RunScenario("listed_30deg.toml");
+  EXPECT_TRUE(r.mating_failed);
+  EXPECT_NE(r.mating_failure.find("list 30.0 deg"), std::string::npos) << r.mating_failure;
+  EXPECT_LT(r.phase_times[int(MatingPhase::kContact)], 0);  // never put down on one edge
+  EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(DockingScenario, AfterFloodingTheDsrvLiftsClearOfTheSeat) {
+  const ScenarioSummary r = RunScenario("release_and_depart.toml");
+  const double flooding = r.phase_times[int(MatingPhase::kFlooding)];
+  const double released = r.phase_times[int(MatingPhase::kReleased)];
+  ASSERT_GT(flooding, 0);
+  ASSERT_GE(released, flooding);
+  EXPECT_TRUE(r.lifted_clear);
+  EXPECT_EQ(r.rescuees_aboard, 4);
+  double lifted = -1;
+  for (const MatingEvent& e : r.events) {
+    if (e.Reason().find("lifted clear") != std::string_view::npos) lifted = e.time;
+  }
+  EXPECT_GT(lifted, released);
+}
+
+TEST(DockingScenario, DsrvDrivenAtTheHullIsStoppedNeverPassingThrough) {
+  ScenarioRunner runner(LoadScenario(kScenarios + "hull_collision.toml"));
+  runner.Run();
+  const ScenarioSummary r = runner.Summary();
+  EXPECT_TRUE(r.hull_contact);
+  // Contact penetration stays within Bullet's slop, and the DSRV is still on its own side
+  // (west of the hull: east < −(R_sub + R_dsrv) + slop).
+  EXPECT_GT(r.min_clearance, -0.05);
+  EXPECT_LT(runner.dsrv_state().position_ned.y(), -(5.03 + 1.2) + 0.05);
+}
+
+TEST(DockingScenario, SameScenarioTwiceGivesBitIdenticalTelemetry) {
+  std::string first, second;
+  RunScenario("hard_landing.toml", &first);
+  RunScenario("hard_landing.toml", &second);
+  EXPECT_GT(first.size(), 1000u);
+  EXPECT_TRUE(first == second);
+}
+
+TEST(DockingScenario, MovingSubmarineFollowsTheThesisModel) {
+  // The kinematic body carries the model's pose; the model is Heun-integrated Eq 21-22.
+  const Scenario s = ParseScenario(
+      Minimal("[submarine]\nmode = \"moving\"\nposition_ned = [0.0, 0.0, 100.0]\nspeed = 0.0\n"
+              "time_constant = 10.0\n[[timeline]]\ntime = 0.0\ncommand = \"submarine\"\n"
+              "speed = 3.0\nyaw_rate_deg = 0.0\n"),
+      "test.toml");
+  Scenario longer = s;
+  longer.duration = 20.0;
+  longer.dsrv.position_ned = Vector3(0, -60, 50);
+  ScenarioRunner runner(longer);
+  runner.Run();
+  const double expected = 3.0 * (20.0 - 10.0 * (1 - std::exp(-2.0)));
+  EXPECT_NEAR(runner.submarine().motion().position_ned.x(), expected, 1e-3);
+  // The Bullet body is where the model is (float precision in a single build).
+  const Vector3 p_W = runner.submarine_pose().p_W;
+  EXPECT_NEAR(runner.water().ned().PositionNed(p_W).x(), expected, 1e-3);
+}
+
+}  // namespace
+}  // namespace avalon
