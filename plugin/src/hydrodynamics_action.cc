@@ -137,8 +137,23 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
       std::make_unique<SubmergedHull>(model_.hydrostatics.displaced_volume,
                                       model_.R_BS * (model_.hydrostatics.center_of_buoyancy - r_g));
 
-  implicit_factor_.reserve(model_.terms.size());
-  for (const HydroTerm& term : model_.terms) implicit_factor_.push_back(ChooseImplicitFactor(term));
+  terms_.reserve(model_.terms.size());
+  for (const HydroTerm& term : model_.terms) {
+    CompiledTerm compiled;
+    compiled.coefficient = term.coefficient;
+    compiled.output = term.output;
+    const int implicit = ChooseImplicitFactor(term);
+    if (implicit >= 0) compiled.implicit_velocity = term.factors[implicit].index;
+    for (int i = 0; i < term.factor_count; ++i) {
+      if (i == implicit) continue;
+      const TermFactor& f = term.factors[i];
+      const int base = f.kind == TermFactor::Kind::kVelocity      ? 0
+                       : f.kind == TermFactor::Kind::kAbsVelocity ? 6
+                                                                  : 12;
+      compiled.slots[compiled.count++] = base + f.index;
+    }
+    terms_.push_back(compiled);
+  }
 
   // Trapezoid-rule weights of the cross-flow stations.
   const auto& st = model_.cross_flow.stations;
@@ -306,29 +321,19 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   // Hydrodynamic coefficient terms, written as H(ν_r) ν_r with one factor of each term kept for
   // the end of the substep (ChooseImplicitFactor); terms without a velocity factor are explicit.
   const Vector6& nu_r = s.nu_r;
+  double values[12 + kControlSlots];  // the factors a term can have: ν_r, |ν_r|, controls
+  for (int i = 0; i < 6; ++i) {
+    values[i] = nu_r[i];
+    values[6 + i] = std::abs(nu_r[i]);
+  }
+  for (int i = 0; i < kControlSlots; ++i) values[12 + i] = controls_[i];
   Matrix6 H = Matrix6::Zero();
   Vector6 tau_terms = Vector6::Zero();
-  for (size_t t = 0; t < model_.terms.size(); ++t) {
-    const HydroTerm& term = model_.terms[t];
-    const int implicit = implicit_factor_[t];
+  for (const CompiledTerm& term : terms_) {
     double product = term.coefficient;
-    for (int i = 0; i < term.factor_count; ++i) {
-      if (i == implicit) continue;
-      const TermFactor& f = term.factors[i];
-      switch (f.kind) {
-        case TermFactor::Kind::kVelocity:
-          product *= nu_r[f.index];
-          break;
-        case TermFactor::Kind::kAbsVelocity:
-          product *= std::abs(nu_r[f.index]);
-          break;
-        case TermFactor::Kind::kControl:
-          product *= controls_[f.index];
-          break;
-      }
-    }
-    if (implicit >= 0) {
-      H(term.output, term.factors[implicit].index) += product;
+    for (int i = 0; i < term.count; ++i) product *= values[term.slots[i]];
+    if (term.implicit_velocity >= 0) {
+      H(term.output, term.implicit_velocity) += product;
     } else {
       tau_terms[term.output] += product;
     }

@@ -10,6 +10,7 @@
 #include "avalon/added_mass.h"
 #include "avalon/coefficients.h"
 #include "avalon/hydrodynamics_action.h"
+#include "avalon/vehicle_file.h"
 #include "avalon/water.h"
 #include "support/models.h"
 #include "support/test_world.h"
@@ -17,9 +18,15 @@
 namespace avalon {
 namespace {
 
-// A coefficient-based vehicle with a full 6×6 added mass (off-diagonal coupling about an origin
-// away from the CG), Prestero-like damping and lift terms, and cross-flow stations.
-VehicleModel BenchmarkVehicle() {
+// The coefficient-based vehicle of the issue: REMUS 100 as Prestero (2001) published it — 6×6
+// added mass with its couplings, 40 coefficient terms (assets/vehicles/remus100.toml).
+VehicleModel Remus100() {
+  return LoadVehicleModel(std::string(AVALON_ASSETS_DIR) + "/vehicles/remus100.toml");
+}
+
+// A heavier case: the added mass about a point away from the CG, computed C_A, 18 terms and 15
+// cross-flow stations (Zehner's strip drag).
+VehicleModel StripTheoryVehicle() {
   VehicleModel model = testing::SpheroidModel(1.6, 0.19, 0.02);
   model.mass.center_of_gravity = Vector3(0.05, 0.0, 0.02);
   model.added_mass.reference_point = Vector3(-0.3, 0.0, 0.0);
@@ -43,9 +50,9 @@ VehicleModel BenchmarkVehicle() {
   return model;
 }
 
-void BM_ActionUpdate(benchmark::State& state) {
+void ActionUpdate(benchmark::State& state, const VehicleModel& model) {
   testing::TestWorld world;
-  auto& action = world.AddVehicle(BenchmarkVehicle(), Vector3(0, 0, 20));
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 20));
   Vector6 nu;
   nu << 1.5, 0.1, 0.05, 0.1, 0.05, 0.2;
   world.SetBodyVelocity(action, nu);
@@ -55,7 +62,12 @@ void BM_ActionUpdate(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_ActionUpdate);
+void BM_ActionUpdate_Remus100(benchmark::State& state) { ActionUpdate(state, Remus100()); }
+void BM_ActionUpdate_StripTheory(benchmark::State& state) {
+  ActionUpdate(state, StripTheoryVehicle());
+}
+BENCHMARK(BM_ActionUpdate_Remus100);
+BENCHMARK(BM_ActionUpdate_StripTheory);
 
 // 1000 vehicles spread over a grid: the world's step with and without the hydrodynamics, so the
 // share of hydrodynamics in the step is the difference over the total. Arg 0: hydrodynamics off/on;
@@ -71,7 +83,7 @@ void BM_WorldStep(benchmark::State& state) {
   btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
   world.setGravity(btVector3(0, 0, -9.81));
   Water water({}, ToEigen(world.getGravity()));
-  VehicleModel model = BenchmarkVehicle();
+  VehicleModel model = Remus100();
   if (on_seabed) model.mass.mass *= 1.05;  // negatively buoyant: it stays on the seabed
   btCapsuleShapeX shape(0.095, 1.4);
   btStaticPlaneShape seabed_shape(btVector3(0, 0, 1), btScalar(-30));

@@ -136,7 +136,16 @@ class HydrodynamicsAction : public btActionInterface {
   double bullet_mass_;                   ///< what Bullet holds
   Vector3 bullet_inertia_B_;             ///< diagonal inertia Bullet holds, about its origin
   std::vector<double> station_weights_;  ///< trapezoid weights of the cross-flow stations
-  std::vector<int> implicit_factor_;     ///< per term: factor kept implicit, or -1
+  /// A coefficient term ready for the substep: the factors evaluated at the start of the substep
+  /// (slots into [ν_r, |ν_r|, controls]) and the velocity kept for its end (-1: explicit term).
+  struct CompiledTerm {
+    double coefficient = 0;
+    int output = 0;
+    int implicit_velocity = -1;
+    int count = 0;
+    int slots[HydroTerm::kMaxFactors] = {};
+  };
+  std::vector<CompiledTerm> terms_;
 
   // Updated each substep.
   VehicleState state_;
