@@ -106,7 +106,9 @@ class HydrodynamicsAction : public btActionInterface {
   const Matrix6& mass_matrix() const { return mass_matrix_; }
   /// Kinetic energy of body and entrained water: ½ νᵀ M_RB ν + ½ ν_rᵀ M_A ν_r [J].
   double KineticEnergy() const;
-  /// Re-reads the body's pose and velocity into state() (after moving the body by hand).
+  /// Re-reads the body's pose and velocity into state() (after moving the body by hand). A
+  /// velocity set by hand is a world-frame velocity: the first substep after it reads it once
+  /// Bullet has already rotated the body, so the body-frame ν of that substep carries −ω×ν·dt.
   void RefreshState();
 
   // btActionInterface
