@@ -69,7 +69,7 @@ struct Options {
   double duration = 0;    // 0: the scenario's
   double time_lapse = 0;  // 0: automatic
   double time_scale = 1;
-  std::string view = "chase";
+  std::string view;  // "": side headless (shows the whole approach), chase in the window
   std::vector<double> snapshots;
   bool headless = false;
   bool window = false;
@@ -254,7 +254,8 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   std::unique_ptr<avalon::DemoScene> scene;
   std::unique_ptr<avalon::VideoWriter> writer;
   avalon::UiState ui;
-  avalon::ParseViewMode(o.view.c_str(), &ui.view);
+  ui.view = avalon::ViewMode::kSide;
+  if (!o.view.empty()) avalon::ParseViewMode(o.view.c_str(), &ui.view);
   ui.grid = o.grid;
   ui.instruments = !o.no_instruments;
   std::string video_output;
@@ -369,7 +370,8 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
                                                    o.height, o.fps);
   }
   avalon::UiState ui;
-  avalon::ParseViewMode(o.view.c_str(), &ui.view);
+  ui.view = avalon::ViewMode::kSide;
+  if (!o.view.empty()) avalon::ParseViewMode(o.view.c_str(), &ui.view);
   ui.grid = o.grid;
   ui.instruments = !o.no_instruments;
   avalon::InstrumentPanel panel;
@@ -438,7 +440,8 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
   avalon::DemoScene scene(std::string(AVALON_ASSETS_DIR) + "/meshes", seabed_depth, X_W_submarine);
   if (listener) scene.HideVehicles();
   avalon::UiState ui;
-  avalon::ParseViewMode(o.view.c_str(), &ui.view);
+  ui.view = avalon::ViewMode::kChase;
+  if (!o.view.empty()) avalon::ParseViewMode(o.view.c_str(), &ui.view);
   ui.grid = o.grid;
   ui.instruments = !o.no_instruments;
   ui.time_scale = o.time_scale;
@@ -574,9 +577,10 @@ int main(int argc, char** argv) {
       ->check(finite)
       ->check(CLI::Range(1.0 / 16, 64.0))
       ->capture_default_str();
-  app.add_option("--view", o.view, "camera: top, side, dsrv, chase or orbit")
-      ->check(CLI::IsMember({"top", "side", "dsrv", "chase", "orbit"}))
-      ->capture_default_str();
+  app.add_option("--view", o.view,
+                 "camera: top, side, dsrv, chase or orbit (default: side headless, chase in the "
+                 "window)")
+      ->check(CLI::IsMember({"top", "side", "dsrv", "chase", "orbit"}));
   app.add_option("--snapshot", o.snapshots,
                  "headless: also save the frame at this simulated time [s] as a PNG (repeatable)")
       ->check(finite)
