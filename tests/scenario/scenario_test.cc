@@ -97,8 +97,9 @@ TEST_P(AssetScenario, MeetsItsOwnCriteria) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, AssetScenario,
                          testing::Values("aligned_approach.toml", "cross_current.toml",
                                          "hard_landing.toml", "hull_collision.toml",
-                                         "listed_30deg.toml", "misaligned_10deg.toml",
-                                         "release_and_depart.toml", "rim_gap_5cm.toml"));
+                                         "listed_30deg.toml", "listed_30deg_athwartships.toml",
+                                         "misaligned_10deg.toml", "release_and_depart.toml",
+                                         "rim_gap_5cm.toml"));
 
 TEST(DockingScenario, AlignedApproachSealsWithinItsExpectedTime) {
   const ScenarioSummary r = RunScenario("aligned_approach.toml");
@@ -153,6 +154,17 @@ TEST(DockingScenario, ThirtyDegreeListBeyondTheTrimFailsWithTheReason) {
   EXPECT_NE(r.mating_failure.find("list 30.0 deg"), std::string::npos) << r.mating_failure;
   EXPECT_LT(r.phase_times[int(MatingPhase::kContact)], 0);  // never put down on one edge
   EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(DockingScenario, ThirtyDegreeListIsMatedUsingTrimAcrossTheSubmarine) {
+  // Across the boat its list is the DSRV's pitch, within the fore-and-aft trim's reach.
+  ScenarioRunner runner(LoadScenario(kScenarios + "listed_30deg_athwartships.toml"));
+  runner.Run();
+  const ScenarioSummary r = runner.Summary();
+  EXPECT_GT(r.phase_times[int(MatingPhase::kSealed)], 0);
+  EXPECT_FALSE(r.mating_failed);
+  EXPECT_NEAR(std::abs(runner.dsrv_state().attitude.pitch), 30 * M_PI / 180, 0.5 * M_PI / 180);
+  EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
 }
 
 TEST(DockingScenario, AfterFloodingTheDsrvLiftsClearOfTheSeat) {

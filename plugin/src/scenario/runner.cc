@@ -76,6 +76,7 @@ struct ScenarioRunner::Impl {
   double hull_distance = 1e300;  // deepest hull-hull manifold point this substep [m]
   bool refused = false;
   bool match_attitude = true;
+  bool athwartships = false;
 };
 
 ScenarioRunner::ScenarioRunner(Scenario scenario)
@@ -308,6 +309,14 @@ SeatTarget ScenarioRunner::CurrentSeat() const {
   seat.normal_ned = ned.R_WN().transpose() * seat_normal_W();
   seat.velocity_ned = sub_model_->VelocityNed();
   seat.attitude = sub_model_->motion().attitude;
+  if (impl_->athwartships) {
+    // The DSRV's attitude that puts its skirt axis along −n at heading ψ + 90°: with
+    // m = Rz(ψ)ᵀ(−n), R_y(θ) R_x(φ) ẑ = m gives φ = −asin m_y, θ = atan2(m_x, m_z).
+    const double yaw = seat.attitude.yaw + 0.5 * M_PI;
+    const Vector3 m_yaw = RotationFromEuler({0, 0, yaw}).transpose() * (-seat.normal_ned);
+    seat.attitude = {-std::asin(std::clamp(m_yaw.y(), -1.0, 1.0)), std::atan2(m_yaw.x(), m_yaw.z()),
+                     std::remainder(yaw, 2 * M_PI)};
+  }
   if (!impl_->match_attitude) seat.attitude.roll = seat.attitude.pitch = 0;
   return seat;
 }
@@ -337,7 +346,9 @@ void ScenarioRunner::ApplyTimeline() {
           if (scenario_.submarine.seats[i].name == e.seat) target_seat_ = int(i);
         }
         m.match_attitude = e.match_attitude;
+        m.athwartships = e.athwartships;
         const SeatTarget seat = CurrentSeat();
+        // What the DSRV must match: the seat's tilt as roll and pitch at its landing heading.
         const double list = std::abs(seat.attitude.roll), trim = std::abs(seat.attitude.pitch);
         const double margin = autopilot_->settings().capture_attitude;
         if (list > m.roll_authority + margin || trim > m.pitch_authority + margin) {

@@ -215,6 +215,7 @@ TimelineEntry ReadEntry(const ConfigTable& t, const SubmarineSpec& sub) {
                                      [&](const SeatSpec& s) { return s.name == e.seat; });
       if (!known) t.Fail("seat", "the submarine has no seat '" + e.seat + "'");
       e.match_attitude = t.GetBool("match_attitude", true);
+      e.athwartships = t.GetBool("athwartships", false);
     } else if (goal == "depart") {
       e.kind = TimelineEntry::Kind::kGoalDepart;
     } else {

@@ -90,7 +90,10 @@ struct TimelineEntry {
   double heading = 0;
   std::string seat;            ///< for kGoalLand
   bool match_attitude = true;  ///< kGoalLand: trim to the seat's list and trim (false: level)
-  std::string name;            ///< actuator for kThruster / kTrim
+  /// kGoalLand: line up across the submarine (its heading + 90°), so that its list becomes the
+  /// DSRV's pitch, which a fore-and-aft trim can match.
+  bool athwartships = false;
+  std::string name;  ///< actuator for kThruster / kTrim
   double value = 0;
   std::string action;                      ///< for kMating
   Vector3 velocity_ned = Vector3::Zero();  ///< for kCurrent
