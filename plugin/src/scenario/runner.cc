@@ -1,6 +1,7 @@
 #include "avalon/scenario/runner.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -75,6 +76,7 @@ struct ScenarioRunner::Impl {
   double rim_impulse = 0;
   double hull_distance = 1e300;  // deepest hull-hull manifold point this substep [m]
   bool refused = false;
+  std::array<char, 240> refusal{};  // why the landing was refused (fixed: Step never allocates)
   bool match_attitude = true;
   bool athwartships = false;
 };
@@ -265,7 +267,6 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
                         "the DSRV has no trim system '" + e.name + "'");
     }
   }
-  notes_.reserve(16);
   dsrv_->action().RefreshState();
   clearance_ = 1e300;
 }
@@ -354,13 +355,11 @@ void ScenarioRunner::ApplyTimeline() {
         if (list > m.roll_authority + margin || trim > m.pitch_authority + margin) {
           // Beyond the trim system: do not land on one edge of the skirt; hold over the seat.
           m.refused = true;
-          char text[240];
-          std::snprintf(text, sizeof text,
+          std::snprintf(m.refusal.data(), m.refusal.size(),
                         "landing refused: submarine list %.1f deg, trim %.1f deg exceed the trim "
                         "system's reach (list %.1f deg, trim %.1f deg)",
                         list * kRadToDeg, trim * kRadToDeg, m.roll_authority * kRadToDeg,
                         m.pitch_authority * kRadToDeg);
-          notes_.emplace_back(text);
           const Vector3 hover =
               seat.center_ned + autopilot_->settings().standoff * 2 * seat.normal_ned;
           const VehicleState& s = dsrv_state();
@@ -639,14 +638,14 @@ ScenarioSummary ScenarioRunner::Summary() const {
   r.min_rim_height = min_rim_height_;
   r.mating_failed = mm.failed() || impl_->refused;
   r.mating_failure = std::string(mm.failure());
-  if (impl_->refused && !notes_.empty()) {
-    r.mating_failure =
-        r.mating_failure.empty() ? notes_.front() : notes_.front() + "; " + r.mating_failure;
+  if (impl_->refused) {
+    const std::string refusal(impl_->refusal.data());
+    r.notes.push_back(refusal);
+    r.mating_failure = r.mating_failure.empty() ? refusal : refusal + "; " + r.mating_failure;
   }
   r.lifted_clear = mm.lifted_clear();
   r.rescuees_aboard = mm.rescuees_aboard();
   r.events = mm.events();
-  r.notes = notes_;
 
   auto fail = [&](const std::string& why) { r.failed_criteria.push_back(why); };
   char text[256];

@@ -149,7 +149,6 @@ class ScenarioRunner {
   double peak_impulse_ = 0;
   double next_telemetry_ = 0;
   std::ostream* telemetry_ = nullptr;
-  std::vector<std::string> notes_;
 };
 
 }  // namespace avalon
