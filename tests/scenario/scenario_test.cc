@@ -98,8 +98,8 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, AssetScenario,
                          testing::Values("aligned_approach.toml", "cross_current.toml",
                                          "hard_landing.toml", "hull_collision.toml",
                                          "listed_30deg.toml", "listed_30deg_athwartships.toml",
-                                         "misaligned_10deg.toml", "release_and_depart.toml",
-                                         "rim_gap_5cm.toml"));
+                                         "misaligned_10deg.toml", "moving_target.toml",
+                                         "release_and_depart.toml", "rim_gap_5cm.toml"));
 
 TEST(DockingScenario, AlignedApproachSealsWithinItsExpectedTime) {
   const ScenarioSummary r = RunScenario("aligned_approach.toml");
