@@ -114,6 +114,35 @@ TEST(DockingScenario, AlignedApproachSealsWithinItsExpectedTime) {
   }
 }
 
+TEST(DockingScenario, AlignedApproachSealsAtHalfAndDoubleTheSubstepRate) {
+  // Jolt's check: the same scenario at 1, 2 and 4 substeps per frame tells the same story.
+  for (int rate : {120, 240, 480}) {
+    Scenario s = LoadScenario(kScenarios + "aligned_approach.toml");
+    s.substeps_per_second = rate;
+    ScenarioRunner runner(s);
+    runner.Run();
+    const double sealed = runner.Summary().phase_times[int(MatingPhase::kSealed)];
+    EXPECT_GT(sealed, 0) << rate;
+    EXPECT_NEAR(sealed, 133.0, 5.0) << rate;  // guidance timing, not a precision effect
+  }
+}
+
+TEST(DockingScenario, AlignedApproachIsTheSameTurnedAndMovedElsewhere) {
+  // Drake's check: turn the whole scene 90 degrees about the vertical and move it.
+  Scenario s = LoadScenario(kScenarios + "aligned_approach.toml");
+  const Vector3 shift(300, -120, 0);
+  auto turn = [](const Vector3& p) { return Vector3(-p.y(), p.x(), p.z()); };
+  s.submarine.position_ned = turn(s.submarine.position_ned) + shift;
+  s.submarine.attitude.yaw += M_PI / 2;
+  s.dsrv.position_ned = turn(s.dsrv.position_ned) + shift;
+  s.dsrv.attitude.yaw += M_PI / 2;
+  ScenarioRunner runner(s);
+  runner.Run();
+  const double sealed = runner.Summary().phase_times[int(MatingPhase::kSealed)];
+  EXPECT_NEAR(sealed, RunScenario("aligned_approach.toml").phase_times[int(MatingPhase::kSealed)],
+              5.0);
+}
+
 TEST(DockingScenario, TenDegreeMisalignmentFailsToDewaterAndSaysWhy) {
   const ScenarioSummary r = RunScenario("misaligned_10deg.toml");
   EXPECT_LT(r.phase_times[int(MatingPhase::kSealed)], 0);

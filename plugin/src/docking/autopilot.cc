@@ -274,8 +274,12 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
         const double yaw_moment =
             in.mass_matrix(5, 5) *
             (wa * wa * WrapAngle(landing_heading_ - s.attitude.yaw) - 2 * zeta * wa * s.nu(5));
+        // Plus velocity matching with the seat (a moving submarine): damping only, no position
+        // term to fight the friction with.
+        const Vector3 v_O_ned = s.R_NS * s.nu.head<3>();
         const Vector3 a_bias_S =
-            s.R_NS.transpose() * (wn * wn / settings_.integral_time * integral_);
+            s.R_NS.transpose() * (wn * wn / settings_.integral_time * integral_ +
+                                  2 * zeta * wn * (seat_.velocity_ned - v_O_ned));
         tau = Wrench();
         tau.force = in.mass_matrix.topLeftCorner<3, 3>() * a_bias_S;
         tau.force -= tau.force.dot(n_S) * n_S;
