@@ -85,6 +85,16 @@ TEST(ScenarioFile, RunnerNamesAThrusterTheVehicleLacks) {
   }
 }
 
+TEST(ScenarioFile, RunnerRejectsADsrvStartingInsideTheSubmarine) {
+  const Scenario s = ParseScenario(Minimal("position_ned = [0.0, 0.0, 145.0]\n"), "test.toml");
+  try {
+    ScenarioRunner runner(s);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "dsrv.position_ned");
+  }
+}
+
 class AssetScenario : public testing::TestWithParam<const char*> {};
 
 TEST_P(AssetScenario, MeetsItsOwnCriteria) {

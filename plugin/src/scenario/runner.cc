@@ -268,7 +268,13 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
     }
   }
   dsrv_->action().RefreshState();
-  clearance_ = 1e300;
+  // A start inside the submarine is a scenario error, not a collision to resolve.
+  const double start_clearance = GjkClearance();
+  if (start_clearance <= 0) {
+    throw ConfigError(sc.source, 0, "dsrv.position_ned",
+                      "the DSRV starts touching or inside the submarine's hull or sail");
+  }
+  clearance_ = start_clearance;
 }
 
 ScenarioRunner::~ScenarioRunner() {
@@ -503,6 +509,27 @@ void ScenarioRunner::ReadContacts() {
   peak_impulse_ = std::max(peak_impulse_, impulse);
 }
 
+double ScenarioRunner::GjkClearance() {
+  Impl& m = *impl_;
+  // Hull clearance: GJK between the DSRV's hull capsule and the submarine's hull and sail while
+  // apart; once they touch, the deepest contact point (negative: penetration).
+  const btTransform X_dsrv =
+      dsrv_body_->getWorldTransform() * impl_->dsrv_shape->getChildTransform(0);
+  double clearance = 1e300;
+  for (int child = 0; child < 2; ++child) {
+    btConvexShape* shape = child == 0 ? m.sub_hull : m.sub_sail;
+    btGjkPairDetector gjk(m.dsrv_hull, shape, &m.simplex, nullptr);
+    btGjkPairDetector::ClosestPointInput input;
+    input.m_transformA = X_dsrv;
+    input.m_transformB = sub_body_->getWorldTransform() * m.sub_shape->getChildTransform(child);
+    btPointCollector result;
+    gjk.getClosestPoints(input, result, nullptr);
+    if (result.m_hasResult)
+      clearance = std::min(clearance, std::max(0.0, double(result.m_distance)));
+  }
+  return clearance;
+}
+
 void ScenarioRunner::Step() {
   if (finished()) return;
   Impl& m = *impl_;
@@ -534,22 +561,7 @@ void ScenarioRunner::Step() {
   mating_->Update(time_, substep_, g);
   min_rim_height_ = std::min(min_rim_height_, mating_->rim_height());
 
-  // Hull clearance: GJK between the DSRV's hull capsule and the submarine's hull and sail while
-  // apart; once they touch, the deepest contact point (negative: penetration).
-  const btTransform X_dsrv =
-      dsrv_body_->getWorldTransform() * impl_->dsrv_shape->getChildTransform(0);
-  double clearance = 1e300;
-  for (int child = 0; child < 2; ++child) {
-    btConvexShape* shape = child == 0 ? m.sub_hull : m.sub_sail;
-    btGjkPairDetector gjk(m.dsrv_hull, shape, &m.simplex, nullptr);
-    btGjkPairDetector::ClosestPointInput input;
-    input.m_transformA = X_dsrv;
-    input.m_transformB = sub_body_->getWorldTransform() * m.sub_shape->getChildTransform(child);
-    btPointCollector result;
-    gjk.getClosestPoints(input, result, nullptr);
-    if (result.m_hasResult)
-      clearance = std::min(clearance, std::max(0.0, double(result.m_distance)));
-  }
+  double clearance = GjkClearance();
   if (m.hull_distance < kContactDistance) clearance = std::min(clearance, m.hull_distance);
   clearance_ = clearance;
   min_clearance_ = std::min(min_clearance_, clearance);

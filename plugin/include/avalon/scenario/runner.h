@@ -122,6 +122,7 @@ class ScenarioRunner {
   void ReadContacts();
   void UpdateControls();
   SeatTarget CurrentSeat() const;
+  double GjkClearance();  ///< hull–submarine distance while apart, 0 once touching [m]
   void WriteTelemetryHeader();
   void WriteTelemetryRow();
 
