@@ -75,24 +75,12 @@ Vector3 ReadDirection(const ConfigTable& t, std::string_view key, const Vector3&
   return d.normalized();
 }
 
-double Positive(const ConfigTable& t, std::string_view key, double fallback) {
-  const double v = t.GetDouble(key, fallback);
-  if (!(v > 0)) t.Fail(key, "must be > 0");
-  return v;
-}
-
-double NonNegative(const ConfigTable& t, std::string_view key, double fallback) {
-  const double v = t.GetDouble(key, fallback);
-  if (!(v >= 0)) t.Fail(key, "must be >= 0");
-  return v;
-}
-
 ThrusterSettings ReadThruster(const ConfigTable& t) {
   ThrusterSettings s;
   s.name = t.GetString("name");
   s.position = t.GetVector3("position");
   s.direction = ReadDirection(t, "direction", Vector3::UnitX());
-  s.diameter = Positive(t, "diameter", s.diameter);
+  s.diameter = t.GetPositive("diameter", s.diameter);
   s.thrust_coefficient = ReadCurve(t, "thrust_coefficient", true);
   s.torque_coefficient = ReadCurve(t, "torque_coefficient", true);
   s.reverse_thrust_coefficient = ReadCurve(t, "reverse_thrust_coefficient", false);
@@ -102,24 +90,24 @@ ThrusterSettings ReadThruster(const ConfigTable& t) {
   const std::int64_t handedness = t.GetInt("handedness", 1);
   if (handedness != 1 && handedness != -1) t.Fail("handedness", "must be +1 or -1");
   s.handedness = int(handedness);
-  s.max_rpm = Positive(t, "max_rpm", s.max_rpm);
-  s.max_thrust = Positive(t, "max_thrust", s.max_thrust);
-  s.dead_band_rpm = NonNegative(t, "dead_band_rpm", 0.0);
-  s.toggle_rpm = NonNegative(t, "toggle_rpm", 0.0);
+  s.max_rpm = t.GetPositive("max_rpm", s.max_rpm);
+  s.max_thrust = t.GetPositive("max_thrust", s.max_thrust);
+  s.dead_band_rpm = t.GetNonNegative("dead_band_rpm", 0.0);
+  s.toggle_rpm = t.GetNonNegative("toggle_rpm", 0.0);
   const std::string dynamics = t.GetString("dynamics", "first_order");
   if (dynamics == "instant") {
     s.dynamics = RotorDynamics::kInstant;
   } else if (dynamics == "first_order") {
     s.dynamics = RotorDynamics::kFirstOrder;
-    s.time_constant = Positive(t, "time_constant", s.time_constant);
+    s.time_constant = t.GetPositive("time_constant", s.time_constant);
   } else if (dynamics == "motor") {
     s.dynamics = RotorDynamics::kMotor;
     const ConfigTable m = t.GetTable("motor");
-    s.motor.inertia = Positive(m, "inertia", s.motor.inertia);
-    s.motor.torque_constant = Positive(m, "torque_constant", s.motor.torque_constant);
-    s.motor.back_emf_constant = Positive(m, "back_emf_constant", s.motor.back_emf_constant);
-    s.motor.resistance = Positive(m, "resistance", s.motor.resistance);
-    s.motor.max_voltage = Positive(m, "max_voltage", s.motor.max_voltage);
+    s.motor.inertia = m.GetPositive("inertia", s.motor.inertia);
+    s.motor.torque_constant = m.GetPositive("torque_constant", s.motor.torque_constant);
+    s.motor.back_emf_constant = m.GetPositive("back_emf_constant", s.motor.back_emf_constant);
+    s.motor.resistance = m.GetPositive("resistance", s.motor.resistance);
+    s.motor.max_voltage = m.GetPositive("max_voltage", s.motor.max_voltage);
     m.CheckNoUnknownKeys();
   } else {
     t.Fail("dynamics", "'" + dynamics + "' is not one of instant, first_order, motor");
@@ -133,14 +121,14 @@ ControlSurfaceSettings ReadFin(const ConfigTable& t) {
   s.position = t.GetVector3("position");
   s.hinge_axis = ReadDirection(t, "hinge_axis", Vector3::UnitZ());
   s.chord_axis = ReadDirection(t, "chord_axis", Vector3::UnitX());
-  s.area = Positive(t, "area", s.area);
+  s.area = t.GetPositive("area", s.area);
   LiftCurve& c = s.curve;
   c.lift_slope = t.GetDouble("lift_slope", c.lift_slope);
-  c.stall_angle = Positive(t, "stall_angle_deg", c.stall_angle / kDeg) * kDeg;
-  c.stall_width = Positive(t, "stall_width_deg", c.stall_width / kDeg) * kDeg;
-  c.zero_lift_drag = NonNegative(t, "zero_lift_drag", c.zero_lift_drag);
-  c.induced_drag_factor = NonNegative(t, "induced_drag_factor", c.induced_drag_factor);
-  c.post_stall_normal = Positive(t, "post_stall_normal", c.post_stall_normal);
+  c.stall_angle = t.GetPositive("stall_angle_deg", c.stall_angle / kDeg) * kDeg;
+  c.stall_width = t.GetPositive("stall_width_deg", c.stall_width / kDeg) * kDeg;
+  c.zero_lift_drag = t.GetNonNegative("zero_lift_drag", c.zero_lift_drag);
+  c.induced_drag_factor = t.GetNonNegative("induced_drag_factor", c.induced_drag_factor);
+  c.post_stall_normal = t.GetPositive("post_stall_normal", c.post_stall_normal);
   s.servo = ReadServo(t, s.servo);
   return s;
 }
@@ -166,14 +154,14 @@ BallastTankSettings ReadBallast(const ConfigTable& t) {
   BallastTankSettings s;
   s.name = t.GetString("name");
   s.position = t.GetVector3("position");
-  s.capacity = Positive(t, "capacity", s.capacity);
-  s.initial_volume = NonNegative(t, "initial_volume", 0.0);
+  s.capacity = t.GetPositive("capacity", s.capacity);
+  s.initial_volume = t.GetNonNegative("initial_volume", 0.0);
   if (s.initial_volume > s.capacity) t.Fail("initial_volume", "exceeds the capacity");
-  s.valve_area = Positive(t, "valve_area", s.valve_area);
-  s.discharge_coefficient = Positive(t, "discharge_coefficient", s.discharge_coefficient);
+  s.valve_area = t.GetPositive("valve_area", s.valve_area);
+  s.discharge_coefficient = t.GetPositive("discharge_coefficient", s.discharge_coefficient);
   if (s.discharge_coefficient > 1) t.Fail("discharge_coefficient", "must be <= 1");
-  s.pump_max_flow = Positive(t, "pump_max_flow", s.pump_max_flow);
-  s.pump_shutoff_pressure = Positive(t, "pump_shutoff_pressure", s.pump_shutoff_pressure);
+  s.pump_max_flow = t.GetPositive("pump_max_flow", s.pump_max_flow);
+  s.pump_shutoff_pressure = t.GetPositive("pump_shutoff_pressure", s.pump_shutoff_pressure);
   s.tank_pressure = t.GetDouble("tank_pressure", 0.0);
   return s;
 }
@@ -183,8 +171,8 @@ TrimSystemSettings ReadTrim(const ConfigTable& t) {
   s.name = t.GetString("name");
   s.forward_position = t.GetVector3("forward_position");
   s.aft_position = t.GetVector3("aft_position");
-  s.mass = Positive(t, "mass", s.mass);
-  s.max_transfer_rate = Positive(t, "max_transfer_rate", s.max_transfer_rate);
+  s.mass = t.GetPositive("mass", s.mass);
+  s.max_transfer_rate = t.GetPositive("max_transfer_rate", s.max_transfer_rate);
   s.initial_forward_fraction = t.GetDouble("initial_forward_fraction", 0.5);
   if (!(s.initial_forward_fraction >= 0 && s.initial_forward_fraction <= 1))
     t.Fail("initial_forward_fraction", "must be in [0, 1]");

@@ -243,6 +243,18 @@ std::optional<ConfigTable> ConfigTable::FindTable(std::string_view key) const {
   return GetTable(key);
 }
 
+double ConfigTable::GetPositive(std::string_view key, double fallback) const {
+  const double v = GetDouble(key, fallback);
+  if (!(v > 0)) Fail(key, "must be > 0");
+  return v;
+}
+
+double ConfigTable::GetNonNegative(std::string_view key, double fallback) const {
+  const double v = GetDouble(key, fallback);
+  if (!(v >= 0)) Fail(key, "must be >= 0");
+  return v;
+}
+
 std::filesystem::path ConfigTable::GetPath(std::string_view key) const {
   const std::filesystem::path p = GetString(key);
   return p.is_absolute() ? p : document_->directory() / p;

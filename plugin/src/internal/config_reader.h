@@ -66,6 +66,9 @@ class ConfigTable {
   std::string GetString(std::string_view key, std::string_view fallback) const;
   Vector3 GetVector3(std::string_view key, const Vector3& fallback) const;
   std::optional<ConfigTable> FindTable(std::string_view key) const;
+  /// An optional number that must be > 0 (or >= 0): ConfigError otherwise.
+  double GetPositive(std::string_view key, double fallback) const;
+  double GetNonNegative(std::string_view key, double fallback) const;
 
   /// Resolves a path field relative to the document's directory.
   std::filesystem::path GetPath(std::string_view key) const;

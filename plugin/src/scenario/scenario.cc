@@ -14,18 +14,6 @@ using internal::ConfigTable;
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-double Positive(const ConfigTable& t, std::string_view key, double fallback) {
-  const double v = t.GetDouble(key, fallback);
-  if (!(v > 0)) t.Fail(key, "must be > 0");
-  return v;
-}
-
-double NonNegative(const ConfigTable& t, std::string_view key, double fallback) {
-  const double v = t.GetDouble(key, fallback);
-  if (!(v >= 0)) t.Fail(key, "must be >= 0");
-  return v;
-}
-
 double Angle(const ConfigTable& t, std::string_view key_deg, double fallback_rad) {
   return t.GetDouble(key_deg, fallback_rad / kDegToRad) * kDegToRad;
 }
@@ -59,8 +47,8 @@ void ReadSubmarine(const ConfigTable& t, SubmarineSpec* sub) {
   if (sub->mode != "resting" && sub->mode != "moving") {
     t.Fail("mode", "must be \"resting\" or \"moving\"");
   }
-  sub->length = Positive(t, "length", sub->length);
-  sub->diameter = Positive(t, "diameter", sub->diameter);
+  sub->length = t.GetPositive("length", sub->length);
+  sub->diameter = t.GetPositive("diameter", sub->diameter);
   if (sub->length <= sub->diameter) t.Fail("length", "must exceed the diameter");
   sub->sail_size = t.GetVector3("sail_size", sub->sail_size);
   if (!(sub->sail_size.minCoeff() >= 0)) t.Fail("sail_size", "must be >= 0");
@@ -71,8 +59,8 @@ void ReadSubmarine(const ConfigTable& t, SubmarineSpec* sub) {
   sub->attitude.yaw = Angle(t, "heading_deg", 0);
   if (std::abs(sub->attitude.roll) > 0.5 * M_PI) t.Fail("list_deg", "must be within [-90, 90]");
   if (std::abs(sub->attitude.pitch) >= 0.25 * M_PI) t.Fail("trim_deg", "must be within (-45, 45)");
-  sub->model.time_constant = Positive(t, "time_constant", sub->model.time_constant);
-  sub->model.max_speed = NonNegative(t, "max_speed", sub->model.max_speed);
+  sub->model.time_constant = t.GetPositive("time_constant", sub->model.time_constant);
+  sub->model.max_speed = t.GetNonNegative("max_speed", sub->model.max_speed);
   sub->model.max_yaw_rate = Angle(t, "max_yaw_rate_deg", sub->model.max_yaw_rate);
   if (!(sub->model.max_yaw_rate >= 0)) t.Fail("max_yaw_rate_deg", "must be >= 0");
   sub->speed = t.GetDouble("speed", sub->speed);
@@ -83,7 +71,7 @@ void ReadSubmarine(const ConfigTable& t, SubmarineSpec* sub) {
       SeatSpec seat;
       seat.name = s.GetString("name");
       seat.position = s.GetVector3("position");
-      seat.radius = Positive(s, "radius", seat.radius);
+      seat.radius = s.GetPositive("radius", seat.radius);
       for (const SeatSpec& other : sub->seats) {
         if (other.name == seat.name) s.Fail("name", "seat '" + seat.name + "' given twice");
       }
@@ -104,8 +92,8 @@ void ReadDsrv(const ConfigTable& t, const std::filesystem::path& directory, Dsrv
   d->position_ned = t.GetVector3("position_ned", d->position_ned);
   d->attitude = Attitude(t, "attitude_deg", d->attitude);
   d->velocity = t.GetVector3("velocity", d->velocity);
-  d->hull_length = Positive(t, "hull_length", d->hull_length);
-  d->hull_diameter = Positive(t, "hull_diameter", d->hull_diameter);
+  d->hull_length = t.GetPositive("hull_length", d->hull_length);
+  d->hull_diameter = t.GetPositive("hull_diameter", d->hull_diameter);
   if (d->hull_length <= d->hull_diameter) t.Fail("hull_length", "must exceed hull_diameter");
   d->hull_center = t.GetVector3("hull_center", d->hull_center);
   d->rim_center = t.GetVector3("rim_center", d->rim_center);
@@ -113,74 +101,74 @@ void ReadDsrv(const ConfigTable& t, const std::filesystem::path& directory, Dsrv
   const std::int64_t spheres = t.GetInt("rim_spheres", d->rim_spheres);
   if (spheres < 3 || spheres > 64) t.Fail("rim_spheres", "must be in [3, 64]");
   d->rim_spheres = int(spheres);
-  d->rim_sphere_radius = Positive(t, "rim_sphere_radius", d->rim_sphere_radius);
+  d->rim_sphere_radius = t.GetPositive("rim_sphere_radius", d->rim_sphere_radius);
   d->cabin = t.GetVector3("cabin", d->cabin);
   d->ballast = t.GetVector3("ballast", d->ballast);
-  d->friction = NonNegative(t, "friction", d->friction);
+  d->friction = t.GetNonNegative("friction", d->friction);
   t.CheckNoUnknownKeys();
 }
 
 void ReadMating(const ConfigTable& t, MatingSettings* m) {
   if (std::optional<ConfigTable> s = t.FindTable("skirt")) {
     SkirtSettings& k = m->skirt;
-    k.rim_radius = Positive(*s, "rim_radius", k.rim_radius);
-    k.volume = Positive(*s, "volume", k.volume);
-    k.pump_rate = Positive(*s, "pump_rate", k.pump_rate);
-    k.pump_time_constant = Positive(*s, "pump_time_constant", k.pump_time_constant);
-    k.discharge_coefficient = Positive(*s, "discharge_coefficient", k.discharge_coefficient);
+    k.rim_radius = s->GetPositive("rim_radius", k.rim_radius);
+    k.volume = s->GetPositive("volume", k.volume);
+    k.pump_rate = s->GetPositive("pump_rate", k.pump_rate);
+    k.pump_time_constant = s->GetPositive("pump_time_constant", k.pump_time_constant);
+    k.discharge_coefficient = s->GetPositive("discharge_coefficient", k.discharge_coefficient);
     if (k.discharge_coefficient > 1) s->Fail("discharge_coefficient", "must be <= 1");
-    k.gasket_compliance = NonNegative(*s, "gasket_compliance", k.gasket_compliance);
-    k.residual_gap = NonNegative(*s, "residual_gap", k.residual_gap);
-    k.flood_valve_area = Positive(*s, "flood_valve_area", k.flood_valve_area);
+    k.gasket_compliance = s->GetNonNegative("gasket_compliance", k.gasket_compliance);
+    k.residual_gap = s->GetNonNegative("residual_gap", k.residual_gap);
+    k.flood_valve_area = s->GetPositive("flood_valve_area", k.flood_valve_area);
     s->CheckNoUnknownKeys();
   }
   m->tilt_tolerance = Angle(t, "tilt_tolerance_deg", m->tilt_tolerance);
   if (!(m->tilt_tolerance > 0)) t.Fail("tilt_tolerance_deg", "must be > 0");
-  m->offset_tolerance = Positive(t, "offset_tolerance", m->offset_tolerance);
-  m->seat_hold_time = NonNegative(t, "seat_hold_time", m->seat_hold_time);
-  m->contact_loss_time = NonNegative(t, "contact_loss_time", m->contact_loss_time);
-  m->hard_landing_speed = Positive(t, "hard_landing_speed", m->hard_landing_speed);
-  m->seat_timeout = Positive(t, "seat_timeout", m->seat_timeout);
-  m->dewater_stall_time = Positive(t, "dewater_stall_time", m->dewater_stall_time);
-  m->imposed_gap = NonNegative(t, "imposed_gap", m->imposed_gap);
-  m->seal_loss_fraction = Positive(t, "seal_loss_fraction", m->seal_loss_fraction);
+  m->offset_tolerance = t.GetPositive("offset_tolerance", m->offset_tolerance);
+  m->seat_hold_time = t.GetNonNegative("seat_hold_time", m->seat_hold_time);
+  m->contact_loss_time = t.GetNonNegative("contact_loss_time", m->contact_loss_time);
+  m->hard_landing_speed = t.GetPositive("hard_landing_speed", m->hard_landing_speed);
+  m->seat_timeout = t.GetPositive("seat_timeout", m->seat_timeout);
+  m->dewater_stall_time = t.GetPositive("dewater_stall_time", m->dewater_stall_time);
+  m->imposed_gap = t.GetNonNegative("imposed_gap", m->imposed_gap);
+  m->seal_loss_fraction = t.GetPositive("seal_loss_fraction", m->seal_loss_fraction);
   if (m->seal_loss_fraction > 1) t.Fail("seal_loss_fraction", "must be <= 1");
   m->automatic = t.GetBool("automatic", m->automatic);
-  m->hatch_time = NonNegative(t, "hatch_time", m->hatch_time);
+  m->hatch_time = t.GetNonNegative("hatch_time", m->hatch_time);
   const std::int64_t rescuees = t.GetInt("rescuees", m->rescuees);
   if (rescuees < 0 || rescuees > 1000) t.Fail("rescuees", "must be in [0, 1000]");
   m->rescuees = int(rescuees);
-  m->rescuee_mass = NonNegative(t, "rescuee_mass", m->rescuee_mass);
-  m->transfer_interval = Positive(t, "transfer_interval", m->transfer_interval);
-  m->clear_height = Positive(t, "clear_height", m->clear_height);
+  m->rescuee_mass = t.GetNonNegative("rescuee_mass", m->rescuee_mass);
+  m->transfer_interval = t.GetPositive("transfer_interval", m->transfer_interval);
+  m->clear_height = t.GetPositive("clear_height", m->clear_height);
   t.CheckNoUnknownKeys();
 }
 
 void ReadAutopilot(const ConfigTable& t, AutopilotSettings* a) {
-  a->position_bandwidth = Positive(t, "position_bandwidth", a->position_bandwidth);
-  a->attitude_bandwidth = Positive(t, "attitude_bandwidth", a->attitude_bandwidth);
-  a->damping_ratio = Positive(t, "damping_ratio", a->damping_ratio);
-  a->integral_time = Positive(t, "integral_time", a->integral_time);
-  a->integral_limit = NonNegative(t, "integral_limit", a->integral_limit);
-  a->reference_deceleration = Positive(t, "reference_deceleration", a->reference_deceleration);
-  a->speed_gain = Positive(t, "speed_gain", a->speed_gain);
-  a->transit_speed = Positive(t, "transit_speed", a->transit_speed);
-  a->standoff = Positive(t, "standoff", a->standoff);
-  a->capture_radius = Positive(t, "capture_radius", a->capture_radius);
+  a->position_bandwidth = t.GetPositive("position_bandwidth", a->position_bandwidth);
+  a->attitude_bandwidth = t.GetPositive("attitude_bandwidth", a->attitude_bandwidth);
+  a->damping_ratio = t.GetPositive("damping_ratio", a->damping_ratio);
+  a->integral_time = t.GetPositive("integral_time", a->integral_time);
+  a->integral_limit = t.GetNonNegative("integral_limit", a->integral_limit);
+  a->reference_deceleration = t.GetPositive("reference_deceleration", a->reference_deceleration);
+  a->speed_gain = t.GetPositive("speed_gain", a->speed_gain);
+  a->transit_speed = t.GetPositive("transit_speed", a->transit_speed);
+  a->standoff = t.GetPositive("standoff", a->standoff);
+  a->capture_radius = t.GetPositive("capture_radius", a->capture_radius);
   a->capture_heading = Angle(t, "capture_heading_deg", a->capture_heading);
   a->capture_attitude = Angle(t, "capture_attitude_deg", a->capture_attitude);
   if (!(a->capture_heading > 0)) t.Fail("capture_heading_deg", "must be > 0");
   if (!(a->capture_attitude > 0)) t.Fail("capture_attitude_deg", "must be > 0");
-  a->capture_time = NonNegative(t, "capture_time", a->capture_time);
-  a->descent_speed = Positive(t, "descent_speed", a->descent_speed);
-  a->press_force = NonNegative(t, "press_force", a->press_force);
-  a->ascent_speed = Positive(t, "ascent_speed", a->ascent_speed);
+  a->capture_time = t.GetNonNegative("capture_time", a->capture_time);
+  a->descent_speed = t.GetPositive("descent_speed", a->descent_speed);
+  a->press_force = t.GetNonNegative("press_force", a->press_force);
+  a->ascent_speed = t.GetPositive("ascent_speed", a->ascent_speed);
   t.CheckNoUnknownKeys();
 }
 
 TimelineEntry ReadEntry(const ConfigTable& t, const SubmarineSpec& sub) {
   TimelineEntry e;
-  e.time = NonNegative(t, "time", 0);
+  e.time = t.GetNonNegative("time", 0);
   e.line = t.LineOf("time");
   const std::string goal = t.Has("goal") ? t.GetString("goal") : std::string();
   const std::string command = t.Has("command") ? t.GetString("command") : std::string();
@@ -255,7 +243,7 @@ TimelineEntry ReadEntry(const ConfigTable& t, const SubmarineSpec& sub) {
 
 void ReadCriteria(const ConfigTable& t, ScenarioCriteria* c) {
   if (t.Has("reach")) c->reach = Phase(t, "reach");
-  c->within = Positive(t, "within", c->within);
+  c->within = t.GetPositive("within", c->within);
   if (t.Has("avoid")) c->avoid = Phase(t, "avoid");
   if (t.Has("hard_landing")) c->hard_landing = t.GetBool("hard_landing");
   if (t.Has("mating_failure")) c->mating_failure = t.GetBool("mating_failure");
@@ -263,7 +251,7 @@ void ReadCriteria(const ConfigTable& t, ScenarioCriteria* c) {
   if (t.Has("lift_clear")) c->lift_clear = t.GetBool("lift_clear");
   if (t.Has("min_clearance")) c->min_clearance = t.GetDouble("min_clearance");
   if (t.Has("hull_contact")) c->contact = t.GetBool("hull_contact");
-  if (t.Has("max_rescuees_left")) c->max_rescuees_short = NonNegative(t, "max_rescuees_left", 0);
+  if (t.Has("max_rescuees_left")) c->max_rescuees_short = t.GetNonNegative("max_rescuees_left", 0);
   t.CheckNoUnknownKeys();
 }
 
@@ -273,20 +261,20 @@ Scenario Read(const ConfigDocument& doc, const std::filesystem::path& directory)
   const ConfigTable root(doc.root(), doc, "");
   s.name = root.GetString("name");
   s.description = root.GetString("description", "");
-  s.duration = Positive(root, "duration", s.duration);
+  s.duration = root.GetPositive("duration", s.duration);
   if (s.duration > 1e6) root.Fail("duration", "must be <= 1e6 s");
   const std::int64_t rate = root.GetInt("substeps_per_second", s.substeps_per_second);
   if (rate < 10 || rate > 10000) root.Fail("substeps_per_second", "must be in [10, 10000]");
   s.substeps_per_second = int(rate);
-  s.telemetry_interval = NonNegative(root, "telemetry_interval", s.telemetry_interval);
+  s.telemetry_interval = root.GetNonNegative("telemetry_interval", s.telemetry_interval);
 
   if (std::optional<ConfigTable> t = root.FindTable("seabed")) {
-    s.seabed_depth = Positive(*t, "depth", s.seabed_depth);
-    s.seabed_friction = NonNegative(*t, "friction", s.seabed_friction);
+    s.seabed_depth = t->GetPositive("depth", s.seabed_depth);
+    s.seabed_friction = t->GetNonNegative("friction", s.seabed_friction);
     t->CheckNoUnknownKeys();
   }
   if (std::optional<ConfigTable> t = root.FindTable("water")) {
-    s.water.density = Positive(*t, "density", s.water.density);
+    s.water.density = t->GetPositive("density", s.water.density);
     t->CheckNoUnknownKeys();
   }
   if (std::optional<ConfigTable> t = root.FindTable("current")) {
@@ -294,7 +282,7 @@ Scenario Read(const ConfigDocument& doc, const std::filesystem::path& directory)
     if (std::optional<ConfigTable> v = t->FindTable("variation")) {
       CurrentVariation& cv = s.water.current.variation;
       cv.enabled = true;
-      cv.time_constant = Positive(*v, "time_constant", cv.time_constant);
+      cv.time_constant = v->GetPositive("time_constant", cv.time_constant);
       cv.sigma_ned = v->GetVector3("sigma_ned", cv.sigma_ned);
       if (!(cv.sigma_ned.minCoeff() >= 0)) v->Fail("sigma_ned", "must be >= 0");
       const std::int64_t seed = v->GetInt("seed", 1);
