@@ -70,18 +70,26 @@ TEST(HydrodynamicsAction, WakesASleepingBodySoTheCurrentMovesIt) {
 }
 
 TEST(HydrodynamicsAction, BulletDampingDoesNotDoubleTheDrag) {
-  // A user's body may come with Bullet damping set; the action removes it, so the decay of a
-  // neutral sphere follows the hydrodynamic drag alone (checked against the analytic law in
-  // physics_validation_test.cc). Here: no drag terms ⇒ no decay at all.
+  // A user's body may come with Bullet damping set; the action removes it, so a sphere with no
+  // drag terms keeps its speed (the drag laws themselves are checked in
+  // physics_validation_test.cc).
   TestWorld world;
-  auto& action = world.AddVehicle(SphereModel(0.5, 1.0, 0.0), Vector3(0, 0, 20));
-  action.body()->setDamping(0.5, 0.5);  // overwritten below by a fresh action
-  HydrodynamicsAction again(action.body(), action.model(), world.water());
+  btSphereShape shape(0.5);
+  btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -20)));
+  btRigidBody body(btRigidBody::btRigidBodyConstructionInfo(100, &motion, &shape));
+  body.setDamping(0.5, 0.5);
+  world.world().addRigidBody(&body);
+  HydrodynamicsAction action(&body, SphereModel(0.5, 1.0, 0.0), world.water());
+  world.world().addAction(&action);
+  EXPECT_EQ(body.getLinearDamping(), btScalar(0));
+  EXPECT_EQ(body.getAngularDamping(), btScalar(0));
   Vector6 nu = Vector6::Zero();
   nu[kSurge] = 1.0;
   world.SetBodyVelocity(action, nu);
   world.Run(10.0);
   EXPECT_NEAR(action.state().nu[kSurge], 1.0, 1e-5);
+  world.world().removeAction(&action);
+  world.world().removeRigidBody(&body);
 }
 
 TEST(HydrodynamicsAction, PayloadAddsWeightAtItsPosition) {
