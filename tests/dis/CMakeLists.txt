@@ -67,4 +67,5 @@ if(TARGET avalon_dis_benchmark)
 endif()
 
 # The Player/Ghost loop on a vehicle simulated by the hydrodynamics action (tests/support world).
-avalon_add_test(avalon_dis_vehicle_tests SOURCES simulated_vehicle_test.cc LIBS avalon::dis)
+avalon_add_test(avalon_dis_vehicle_tests SOURCES simulated_vehicle_test.cc docking_run_test.cc
+  LIBS avalon::dis)
