@@ -39,6 +39,11 @@ Eigen::Isometry3d MeshPoseFromSname(const Matrix3& R_WS, const Vector3& p_WoO_W)
 }
 
 DemoSession::DemoSession(Scenario scenario) : runner_(std::move(scenario)) {
+  preset_current_ = runner_.water().settings().current;
+  const bool has_current =
+      preset_current_.velocity_ned.norm() > 1e-6 || !preset_current_.profile.empty();
+  if (!has_current)
+    preset_current_.velocity_ned = Vector3(0.0, -0.257, 0.0);  // 0.5 kn, to the west
   AttachedVehicle& dsrv = runner_.dsrv();
   for (std::size_t i = 0; i < kThrusterNames.size(); ++i) {
     thrusters_[i] = dsrv.Find<Thruster>(kThrusterNames[i]);
@@ -100,8 +105,12 @@ std::string DemoSession::ApplyVehicleCommand(OperatorCommand command) {
     case C::kAutopilotToggle:
       SetAutopilot(!operator_.autopilot);
       return {};
-    case C::kCurrentToggle:
-      return "the current is set by the scenario file ([water.current]); no live toggle yet";
+    case C::kCurrentToggle: {
+      // Zehner's menu "Toggle Current": start or stop a preset current.
+      const bool flowing = runner_.water().CurrentNed(runner_.dsrv_state().depth).norm() > 1e-6;
+      runner_.SetCurrent(flowing ? CurrentSettings{} : preset_current_);
+      return {};
+    }
     case C::kSubmarineCourseLeft:
     case C::kSubmarineCourseRight:
     case C::kSubmarineAhead:

@@ -83,6 +83,9 @@ class DemoSession {
 
   ScenarioRunner runner_;
   OperatorSettings operator_;
+  /// What "Toggle Current" starts: the scenario's own current, or 0.5 kn from the east if it has
+  /// none.
+  CurrentSettings preset_current_;
   std::array<Thruster*, 4> thrusters_{};  // InstrumentPanel order; null if the vehicle lacks one
   Thruster* propulsion_ = nullptr;
   BallastTank* ballast_ = nullptr;

@@ -632,6 +632,8 @@ void ScenarioRunner::WriteTelemetryRow() {
   telemetry_->write(buffer, std::min<int>(n, int(sizeof buffer) - 1));
 }
 
+void ScenarioRunner::SetCurrent(const CurrentSettings& current) { water_->SetCurrent(current); }
+
 ScenarioSummary ScenarioRunner::Summary() const {
   ScenarioSummary r;
   const MatingMonitor& mm = *mating_;

@@ -93,6 +93,9 @@ class ScenarioRunner {
   const Scenario& scenario() const { return scenario_; }
   btDiscreteDynamicsWorld& world() const { return *world_; }
   const Water& water() const { return *water_; }
+  /// Replaces the steady part of the current from now on (the thesis's "Toggle Current" menu).
+  /// Throws std::invalid_argument for a non-finite or malformed current.
+  void SetCurrent(const CurrentSettings& current);
   btRigidBody* dsrv_body() const { return dsrv_body_; }
   btRigidBody* submarine_body() const { return sub_body_; }
   AttachedVehicle& dsrv() const { return *dsrv_; }
