@@ -162,9 +162,22 @@ TEST(DemoSession, AutopilotToggleHandsBackAndCentresTheRudder) {
   EXPECT_NEAR(panel.rudder_deg, 0.0, 1e-6);
 }
 
+TEST(DemoSession, ToggleCurrentStartsAndStopsAPresetCurrent) {
+  // Zehner's menu "Toggle Current" (Table 4): the aligned approach has still water, so the preset
+  // is a 0.5 kn current; a second toggle stops it. It is not a vehicle command: the autopilot
+  // stays.
+  DemoSession session(AlignedApproach());
+  const Water& water = session.runner().water();
+  ASSERT_LT(water.CurrentNed(100).norm(), 1e-9);
+  EXPECT_EQ(session.ApplyVehicleCommand(C::kCurrentToggle), "");
+  EXPECT_NEAR(water.CurrentNed(100).norm(), 0.257, 1e-9);
+  EXPECT_TRUE(session.operator_settings().autopilot);
+  EXPECT_EQ(session.ApplyVehicleCommand(C::kCurrentToggle), "");
+  EXPECT_LT(water.CurrentNed(100).norm(), 1e-9);
+}
+
 TEST(DemoSession, CommandsWithoutAnActuatorHereSaySo) {
   DemoSession session(AlignedApproach());
-  EXPECT_NE(session.ApplyVehicleCommand(C::kCurrentToggle), "");
   EXPECT_NE(session.ApplyVehicleCommand(C::kSubmarineAhead), "");
   EXPECT_TRUE(session.operator_settings().autopilot) << "a refused command leaves the autopilot";
 }
