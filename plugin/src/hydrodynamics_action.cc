@@ -244,12 +244,17 @@ void HydrodynamicsAction::ReadState(VehicleState* s) const {
 void HydrodynamicsAction::RefreshState() {
   ReadState(&state_);  // mass and CG stay as the last substep (or the constructor) left them
   const btTransform& X_WB = body_->getWorldTransform();
-  const SubmergedVolume sub =
-      hull_->Submerged(ToEigen(X_WB.getBasis()), ToEigen(X_WB.getOrigin()), water_);
-  state_.wetted_fraction = std::clamp(sub.volume / hull_->volume(), 0.0, 1.0);
-  state_.submerged_volume = model_.hydrostatics.displaced_volume * state_.wetted_fraction;
-  state_.center_of_buoyancy = model_.hydrostatics.center_of_buoyancy +
-                              model_.R_BS.transpose() * (sub.centroid_B - hull_->centroid_B());
+  UpdateHydrostatics(ToEigen(X_WB.getBasis()), ToEigen(X_WB.getOrigin()), &state_);
+}
+
+void HydrodynamicsAction::UpdateHydrostatics(const Matrix3& R_WB, const Vector3& p_WB,
+                                             VehicleState* s) const {
+  // The hull gives the submerged part; its shift of the centroid is added to the model's stated CB.
+  const SubmergedVolume sub = hull_->Submerged(R_WB, p_WB, water_);
+  s->wetted_fraction = std::clamp(sub.volume / hull_->volume(), 0.0, 1.0);
+  s->submerged_volume = model_.hydrostatics.displaced_volume * s->wetted_fraction;
+  s->center_of_buoyancy = model_.hydrostatics.center_of_buoyancy +
+                          model_.R_BS.transpose() * (sub.centroid_B - hull_->centroid_B());
 }
 
 void HydrodynamicsAction::UpdateMassProperties(const std::vector<PointMass>& payloads) {
@@ -304,12 +309,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const Vector3& r_g = s.center_of_gravity;
 
   // Hydrostatics (Zehner 1993 Eq 10-11): weight at the CG, buoyancy at the centre of the submerged
-  // volume; the hull's shift of the centroid is added to the model's stated CB.
-  const SubmergedVolume sub = hull_->Submerged(R_WB, p_WB, water_);
-  s.wetted_fraction = std::clamp(sub.volume / hull_->volume(), 0.0, 1.0);
-  s.submerged_volume = model_.hydrostatics.displaced_volume * s.wetted_fraction;
-  s.center_of_buoyancy = model_.hydrostatics.center_of_buoyancy +
-                         model_.R_BS.transpose() * (sub.centroid_B - hull_->centroid_B());
+  // volume.
+  UpdateHydrostatics(R_WB, p_WB, &s);
   const Vector3 g_S = s.R_WS.transpose() * water_.gravity_W();
   wrenches_.weight = Wrench{};
   wrenches_.weight.AddForceAt(m * g_S, r_g);

@@ -121,6 +121,8 @@ class HydrodynamicsAction : public btActionInterface {
   /// Body velocity of its origin and angular velocity [m/s, rad/s], W (see shadow_v_W_).
   void ReadBodyVelocity(Vector3* v_W, Vector3* w_W) const;
   void UpdateMassProperties(const std::vector<PointMass>& payloads);
+  /// Submerged volume, wetted fraction and centre of buoyancy of *s for the body pose.
+  void UpdateHydrostatics(const Matrix3& R_WB, const Vector3& p_WB, VehicleState* s) const;
 
   btRigidBody* body_;
   VehicleModel model_;
