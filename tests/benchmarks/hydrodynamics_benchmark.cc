@@ -69,54 +69,91 @@ void BM_ActionUpdate_StripTheory(benchmark::State& state) {
 BENCHMARK(BM_ActionUpdate_Remus100);
 BENCHMARK(BM_ActionUpdate_StripTheory);
 
-// 1000 vehicles spread over a grid: the world's step with and without the hydrodynamics, so the
-// share of hydrodynamics in the step is the difference over the total. Arg 0: hydrodynamics off/on;
-// arg 1: 0 = free swimming (no contacts, Bullet has least to do), 1 = every vehicle resting on a
-// seabed plane (one contact manifold each, as in a docking or landing scene).
-void BM_WorldStep(benchmark::State& state) {
-  const bool with_hydrodynamics = state.range(0) != 0;
-  const bool on_seabed = state.range(1) != 0;
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher(&config);
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
-  world.setGravity(btVector3(0, 0, -9.81));
-  Water water({}, ToEigen(world.getGravity()));
-  VehicleModel model = Remus100();
-  if (on_seabed) model.mass.mass *= 1.05;  // negatively buoyant: it stays on the seabed
-  btCapsuleShapeX shape(0.095, 1.4);
-  btStaticPlaneShape seabed_shape(btVector3(0, 0, 1), btScalar(-30));
-  btRigidBody seabed(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &seabed_shape));
-  if (on_seabed) world.addRigidBody(&seabed);
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<HydrodynamicsAction>> actions;
-  for (int i = 0; i < 1000; ++i) {
-    btTransform X;
-    X.setIdentity();
-    X.setOrigin(btVector3(btScalar(4 * (i % 32)), btScalar(4 * (i / 32)),
-                          btScalar(on_seabed ? -30 + 0.094 : -20)));
-    btVector3 inertia;
-    shape.calculateLocalInertia(30, inertia);
-    bodies.push_back(std::make_unique<btRigidBody>(
-        btRigidBody::btRigidBodyConstructionInfo(30, nullptr, &shape, inertia)));
-    bodies.back()->setWorldTransform(X);
-    if (!on_seabed) bodies.back()->setLinearVelocity(btVector3(0.5, 0.1, 0));
-    bodies.back()->setActivationState(DISABLE_DEACTIVATION);
-    world.addRigidBody(bodies.back().get());
-    if (with_hydrodynamics) {
-      actions.push_back(std::make_unique<HydrodynamicsAction>(bodies.back().get(), model, water));
-      world.addAction(actions.back().get());
+// 1000 REMUS 100 spread over a grid, free swimming (no contacts: Bullet has least to do) or each
+// resting on a seabed plane (one contact manifold each, as in a docking or landing scene).
+class FleetWorld {
+ public:
+  FleetWorld(bool with_hydrodynamics, bool on_seabed)
+      : world_(&dispatcher_, &broadphase_, &solver_, &config_),
+        seabed_(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &seabed_shape_)),
+        on_seabed_(on_seabed) {
+    // Without the action, a free-swimming body cruises without gravity, as a neutrally buoyant
+    // vehicle does; on the seabed it rests under gravity, as a heavy vehicle does.
+    const bool gravity = on_seabed || with_hydrodynamics;
+    world_.setGravity(btVector3(0, 0, gravity ? btScalar(-9.81) : btScalar(0)));
+    water_ = std::make_unique<Water>(WaterSettings{}, Vector3(0, 0, -9.81));
+    VehicleModel model = Remus100();
+    if (on_seabed) model.mass.mass *= 1.05;  // negatively buoyant: it stays on the seabed
+    if (on_seabed) world_.addRigidBody(&seabed_);
+    for (int i = 0; i < kVehicles; ++i) {
+      btTransform X;
+      X.setIdentity();
+      X.setOrigin(btVector3(btScalar(4 * (i % 32)), btScalar(4 * (i / 32)),
+                            btScalar(on_seabed ? -30 + 0.094 : -20)));
+      btVector3 inertia;
+      shape_.calculateLocalInertia(30, inertia);
+      bodies_.push_back(std::make_unique<btRigidBody>(
+          btRigidBody::btRigidBodyConstructionInfo(30, nullptr, &shape_, inertia)));
+      bodies_.back()->setWorldTransform(X);
+      if (!on_seabed) bodies_.back()->setLinearVelocity(btVector3(0.5, 0.1, 0));
+      bodies_.back()->setActivationState(DISABLE_DEACTIVATION);
+      world_.addRigidBody(bodies_.back().get());
+      if (with_hydrodynamics) {
+        actions_.push_back(
+            std::make_unique<HydrodynamicsAction>(bodies_.back().get(), model, *water_));
+        world_.addAction(actions_.back().get());
+      }
     }
   }
-  for (auto _ : state) world.stepSimulation(btScalar(1.0 / 240.0), 1, btScalar(1.0 / 240.0));
-  for (auto& a : actions) world.removeAction(a.get());
-  for (auto& b : bodies) world.removeRigidBody(b.get());
-  if (on_seabed) world.removeRigidBody(&seabed);
+  ~FleetWorld() {
+    for (auto& a : actions_) world_.removeAction(a.get());
+    for (auto& b : bodies_) world_.removeRigidBody(b.get());
+    if (on_seabed_) world_.removeRigidBody(&seabed_);
+  }
+  static constexpr btScalar kDt = btScalar(1.0 / 240.0);
+  void Step() { world_.stepSimulation(kDt, 1, kDt); }
+  void UpdateActions() {
+    for (auto& a : actions_) a->updateAction(&world_, kDt);
+  }
+
+ private:
+  static constexpr int kVehicles = 1000;
+  btDefaultCollisionConfiguration config_;
+  btCollisionDispatcher dispatcher_{&config_};
+  btDbvtBroadphase broadphase_;
+  btSequentialImpulseConstraintSolver solver_;
+  btDiscreteDynamicsWorld world_;
+  std::unique_ptr<Water> water_;
+  btCapsuleShapeX shape_{0.095, 1.4};
+  btStaticPlaneShape seabed_shape_{btVector3(0, 0, 1), btScalar(-30)};
+  btRigidBody seabed_;
+  bool on_seabed_;
+  std::vector<std::unique_ptr<btRigidBody>> bodies_;
+  std::vector<std::unique_ptr<HydrodynamicsAction>> actions_;
+};
+
+// The world's step with and without the hydrodynamics. Arg 0: hydrodynamics off/on; arg 1:
+// free swimming / on the seabed.
+void BM_WorldStep(benchmark::State& state) {
+  FleetWorld fleet(state.range(0) != 0, state.range(1) != 0);
+  for (int i = 0; i < 240; ++i) fleet.Step();  // settle: contacts made, velocities steady
+  for (auto _ : state) fleet.Step();
 }
 BENCHMARK(BM_WorldStep)
     ->ArgsProduct({{0, 1}, {0, 1}})
     ->ArgNames({"hydrodynamics", "seabed"})
+    ->Unit(benchmark::kMicrosecond);
+
+// The hydrodynamics alone in the same world: the 1000 actions' updates of one step, on the settled
+// fleet. Its share of the step is this over BM_WorldStep/hydrodynamics:1 of the same scene.
+void BM_WorldHydrodynamicsOnly(benchmark::State& state) {
+  FleetWorld fleet(true, state.range(0) != 0);
+  for (int i = 0; i < 240; ++i) fleet.Step();
+  for (auto _ : state) fleet.UpdateActions();
+}
+BENCHMARK(BM_WorldHydrodynamicsOnly)
+    ->ArgName("seabed")
+    ->DenseRange(0, 1)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
