@@ -63,7 +63,7 @@ TEST(Hydrostatics, NeutralBodyWithCbAboveCgStaysPut) {
   const Vector3 start = action.state().position_ned;
   world.Run(60.0);
   EXPECT_LT((action.state().position_ned - start).norm(), 1e-3);
-  EXPECT_LT(std::abs(action.state().attitude.roll), 1e-4);
+  EXPECT_LT(std::abs(action.state().attitude().roll), 1e-4);
 }
 
 TEST(Hydrostatics, SinkingSphereStartsWithTheAddedMassAcceleration) {
@@ -139,7 +139,7 @@ TEST(Hydrostatics, RollPeriodIsTheMetacentricPendulum) {
   for (int i = 0; i < int(5 * expected / dt); ++i) {
     world.Run(dt, dt);
     t.push_back((i + 1) * dt);
-    x.push_back(action.state().attitude.roll);
+    x.push_back(action.state().attitude().roll);
   }
   const std::vector<double> crossings = UpwardCrossings(t, x);
   ASSERT_GE(crossings.size(), 3u);
@@ -289,7 +289,7 @@ Sample RunManoeuvre(const Manoeuvre& m, const WorldFrame& frame, double seconds,
     world.world().stepSimulation(btScalar(substep * substeps_per_call), substeps_per_call,
                                  btScalar(substep));
   }
-  return {action.state().position_ned, action.state().attitude};
+  return {action.state().position_ned, action.state().attitude()};
 }
 
 TEST(Stepping, TrajectoryDoesNotDependOnHowStepsAreChunked) {

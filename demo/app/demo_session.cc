@@ -206,11 +206,11 @@ void DemoSession::FillPanel(InstrumentPanel* panel) const {
   panel->depth = s.depth;
   panel->altitude = sc.seabed_depth - s.depth;
   // In [0, 360); a heading a hair west of north would print as "360.0" at the panel's 0.1 deg.
-  double heading = std::fmod(s.attitude.yaw * kRadToDeg + 360.0, 360.0);
+  double heading = std::fmod(s.attitude().yaw * kRadToDeg + 360.0, 360.0);
   if (heading >= 359.95) heading = 0;
   panel->heading_deg = heading;
-  panel->pitch_deg = s.attitude.pitch * kRadToDeg;
-  panel->roll_deg = s.attitude.roll * kRadToDeg;
+  panel->pitch_deg = s.attitude().pitch * kRadToDeg;
+  panel->roll_deg = s.attitude().roll * kRadToDeg;
   panel->speed = s.SpeedThroughWater();
   if (propulsion_ != nullptr) panel->propulsor_rpm = propulsion_->rpm();
   if (auto* propulsor = runner_.dsrv().Find<VectoredPropulsor>(runner_.dsrv().roles().propulsion)) {
@@ -266,7 +266,7 @@ VehicleState DemoSession::SubmarineState() const {
   s.p_WoO_W = pose.p_W;
   s.R_NS = ned.R_WN().transpose() * pose.R_WB;
   s.position_ned = ned.PositionNed(pose.p_W);
-  s.attitude = EulerFromRotation(s.R_NS);
+  s.attitude() = EulerFromRotation(s.R_NS);
   s.depth = s.position_ned.z();
   const btRigidBody* body = runner_.submarine_body();
   const Matrix3 R_SW = pose.R_WB.transpose();

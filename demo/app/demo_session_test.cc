@@ -145,7 +145,7 @@ TEST(DemoSession, UpwardThrustMakesTheDsrvRiseAgainstTheSameVehicleWithout) {
   const double rise = idle.runner().dsrv_state().depth - pushed.runner().dsrv_state().depth;
   EXPECT_GT(rise, 0.05);
   // Both thrusters at one lever arm each side of O: pitch stays small.
-  EXPECT_LT(std::abs(pushed.runner().dsrv_state().attitude.pitch), 0.05);
+  EXPECT_LT(std::abs(pushed.runner().dsrv_state().attitude().pitch), 0.05);
 }
 
 TEST(DemoSession, AutopilotToggleHandsBackAndCentresTheRudder) {

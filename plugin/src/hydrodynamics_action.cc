@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <LinearMath/btIDebugDraw.h>
@@ -11,6 +12,7 @@
 #include "avalon/added_mass.h"
 #include "avalon/frames.h"
 #include "avalon/water.h"
+#include "internal/small_solve.h"
 
 namespace avalon {
 namespace {
@@ -90,10 +92,30 @@ Matrix6 AddedMassCoriolis(const Matrix6& M_A, const Vector6& nu_r) {
   return C;
 }
 
-Matrix3 RotationFromAngularVelocity(const Vector3& w, double dt) {
-  const double angle = w.norm() * dt;
-  if (!(angle > 0)) return Matrix3::Identity();
-  return Eigen::AngleAxisd(angle, w.normalized()).toRotationMatrix();
+// A(row.., col..) += k S(a), for a 3×3 block of A.
+template <class Matrix>
+void AddSkew(double k, const Vector3& a, int row, int col, Matrix* A) {
+  Matrix& M = *A;
+  M(row + 1, col + 0) += k * a.z();
+  M(row + 2, col + 0) -= k * a.y();
+  M(row + 0, col + 1) -= k * a.z();
+  M(row + 2, col + 1) += k * a.x();
+  M(row + 0, col + 2) += k * a.y();
+  M(row + 1, col + 2) -= k * a.x();
+}
+
+// exp(dt S(ω)) x, by Rodrigues' formula with half-angle factors (accurate at small angles):
+// x + (sin θ/θ) a×x + ((1 − cos θ)/θ²) a×(a×x), a = ω dt, θ = |a|.
+Vector3 RotateByAngularVelocity(const Vector3& w, double dt, const Vector3& x) {
+  const Vector3 a = dt * w;
+  const double angle = a.norm();
+  if (!(angle > 0)) return x;
+  const double sin_half = std::sin(0.5 * angle);
+  const double cos_half = std::cos(0.5 * angle);
+  const double k1 = 2 * sin_half * cos_half / angle;            // sin θ / θ
+  const double k2 = 2 * sin_half * sin_half / (angle * angle);  // (1 − cos θ) / θ²
+  const Vector3 a_x = a.cross(x);
+  return x + k1 * a_x + k2 * a.cross(a_x);
 }
 
 }  // namespace
@@ -109,6 +131,7 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
 
   added_mass_O_ = model_.AddedMassAtOrigin();
   p_BoO_B_ = model_.p_BoO_B();
+  body_axes_are_sname_ = model_.R_BS == Matrix3::Identity();
 
   // What Bullet holds, about its origin (the nominal CG): the dry mass plus the absorbed part of
   // the translational added mass, and the diagonal of the rigid-body plus added inertia in B's
@@ -137,23 +160,35 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
       std::make_unique<SubmergedHull>(model_.hydrostatics.displaced_volume,
                                       model_.R_BS * (model_.hydrostatics.center_of_buoyancy - r_g));
 
-  terms_.reserve(model_.terms.size());
+  std::vector<std::pair<CompiledTerm, double>> compiled_terms[HydroTerm::kMaxFactors + 1];
   for (const HydroTerm& term : model_.terms) {
     CompiledTerm compiled;
-    compiled.coefficient = term.coefficient;
-    compiled.output = term.output;
     const int implicit = ChooseImplicitFactor(term);
-    if (implicit >= 0) compiled.implicit_velocity = term.factors[implicit].index;
+    compiled.implicit = implicit >= 0;
+    // Implicit terms sum into H(output, velocity), column-major; explicit ones after H.
+    compiled.sum = std::uint8_t(implicit >= 0 ? 6 * term.factors[implicit].index + term.output
+                                              : kTermSumExplicit + term.output);
+    int count = 0;
     for (int i = 0; i < term.factor_count; ++i) {
       if (i == implicit) continue;
       const TermFactor& f = term.factors[i];
-      const int base = f.kind == TermFactor::Kind::kVelocity      ? 0
-                       : f.kind == TermFactor::Kind::kAbsVelocity ? 6
-                                                                  : 12;
-      compiled.slots[compiled.count++] = base + f.index;
+      const int base = f.kind == TermFactor::Kind::kVelocity      ? kValueVelocity
+                       : f.kind == TermFactor::Kind::kAbsVelocity ? kValueAbsVelocity
+                                                                  : kValueControl;
+      compiled.slots[count++] = std::uint8_t(base + f.index);
     }
-    terms_.push_back(compiled);
+    for (int i = count; i < HydroTerm::kMaxFactors; ++i) compiled.slots[i] = kValueOne;
+    compiled_terms[count].emplace_back(compiled, term.coefficient);
   }
+  // Grouped by their number of factors, so each group's loop multiplies exactly that many.
+  for (int count = 0; count <= HydroTerm::kMaxFactors; ++count) {
+    for (const auto& [compiled, coefficient] : compiled_terms[count]) {
+      terms_.push_back(compiled);
+      term_coefficients_.push_back(coefficient);
+    }
+    terms_end_[count] = int(terms_.size());
+  }
+  scaled_coefficients_.resize(terms_.size());
 
   // Trapezoid-rule weights of the cross-flow stations.
   const auto& st = model_.cross_flow.stations;
@@ -179,6 +214,7 @@ void HydrodynamicsAction::SetHull(std::unique_ptr<Hull> hull) {
   if (!(hull->volume() > 0))
     throw std::invalid_argument("HydrodynamicsAction::SetHull: hull volume must be positive");
   hull_ = std::move(hull);
+  hull_is_always_submerged_ = dynamic_cast<const SubmergedHull*>(hull_.get()) != nullptr;
   RefreshState();
 }
 
@@ -218,37 +254,41 @@ void HydrodynamicsAction::ReadBodyVelocity(Vector3* v_W, Vector3* w_W) const {
   }
 }
 
-void HydrodynamicsAction::ReadState(VehicleState* s) const {
+void HydrodynamicsAction::ReadState(VehicleState* s, BodyReading* body) const {
   const btTransform& X_WB = body_->getWorldTransform();
-  const Matrix3 R_WB = ToEigen(X_WB.getBasis());
-  const Vector3 p_WB = ToEigen(X_WB.getOrigin());
+  body->R_WB = ToEigen(X_WB.getBasis());
+  body->p_WB = ToEigen(X_WB.getOrigin());
+  ReadBodyVelocity(&body->v_W, &body->w_W);
   s->time = water_.time();
-  s->R_WS = R_WB * model_.R_BS;
-  const Vector3 p_BoO_W = R_WB * p_BoO_B_;
-  s->p_WoO_W = p_WB + p_BoO_W;
-  Vector3 v_W, w_W;
-  ReadBodyVelocity(&v_W, &w_W);
-  const Vector3 v_O_W = v_W + w_W.cross(p_BoO_W);
-  s->nu.head<3>() = s->R_WS.transpose() * v_O_W;
-  s->nu.tail<3>() = s->R_WS.transpose() * w_W;
-  s->current_S = s->R_WS.transpose() * water_.Current_W(s->p_WoO_W);
-  s->nu_r = s->nu;
-  s->nu_r.head<3>() -= s->current_S;
+  s->R_WS = body_axes_are_sname_ ? body->R_WB : Matrix3(body->R_WB * model_.R_BS);
   const NedFrame& ned = water_.ned();
   s->R_NS = ned.R_WN().transpose() * s->R_WS;
+  const Vector3& p_BoO_W = body->p_BoO_W = body->R_WB * p_BoO_B_;
+  s->p_WoO_W = body->p_WB + p_BoO_W;
   s->position_ned = ned.PositionNed(s->p_WoO_W);
-  s->attitude = EulerFromRotation(s->R_NS);
   s->depth = s->position_ned.z();
+  const Vector3 v_O_W = body->v_W + body->w_W.cross(p_BoO_W);
+  s->nu.head<3>() = s->R_WS.transpose() * v_O_W;
+  s->nu.tail<3>() = s->R_WS.transpose() * body->w_W;
+  s->current_S = s->R_NS.transpose() * water_.CurrentNed(s->depth);  // = R_SW Current_W(p_WoO_W)
+  s->nu_r = s->nu;
+  s->nu_r.head<3>() -= s->current_S;
 }
 
 void HydrodynamicsAction::RefreshState() {
-  ReadState(&state_);  // mass and CG stay as the last substep (or the constructor) left them
-  const btTransform& X_WB = body_->getWorldTransform();
-  UpdateHydrostatics(ToEigen(X_WB.getBasis()), ToEigen(X_WB.getOrigin()), &state_);
+  BodyReading body;
+  ReadState(&state_, &body);  // mass and CG stay as the last substep (or the constructor) left them
+  UpdateHydrostatics(body.R_WB, body.p_WB, &state_);
 }
 
 void HydrodynamicsAction::UpdateHydrostatics(const Matrix3& R_WB, const Vector3& p_WB,
                                              VehicleState* s) const {
+  if (hull_is_always_submerged_) {
+    s->wetted_fraction = 1;
+    s->submerged_volume = model_.hydrostatics.displaced_volume;
+    s->center_of_buoyancy = model_.hydrostatics.center_of_buoyancy;
+    return;
+  }
   // The hull gives the submerged part; its shift of the centroid is added to the model's stated CB.
   const SubmergedVolume sub = hull_->Submerged(R_WB, p_WB, water_);
   s->wetted_fraction = std::clamp(sub.volume / hull_->volume(), 0.0, 1.0);
@@ -280,71 +320,45 @@ void HydrodynamicsAction::UpdateMassProperties(const std::vector<PointMass>& pay
   state_.center_of_gravity = r_g;
 }
 
-void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
-  const double dt = double(bullet_dt);
-  if (!(dt > 0)) return;
-
-  VehicleState& s = state_;
-  ReadState(&s);
-  const btTransform& X_WB = body_->getWorldTransform();
-  const Matrix3 R_WB = ToEigen(X_WB.getBasis());
-  const Vector3 p_WB = ToEigen(X_WB.getOrigin());
-  Vector3 v_read_W, w_read_W;
-  ReadBodyVelocity(&v_read_W, &w_read_W);
-
-  // Effectors: actuators, ballast, payloads, the skirt.
-  EffectorOutput& out = effector_output_;
-  out.wrench = Wrench{};
-  out.contact_wrench = Wrench{};
-  out.point_masses.clear();
-  const EffectorContext ctx{dt, s, water_};
-  for (size_t i = 0; i < effectors_.size(); ++i) {
-    const Wrench before = out.wrench + out.contact_wrench;
-    effectors_[i]->Step(ctx, &out);
-    const Wrench after = out.wrench + out.contact_wrench;
-    effector_wrenches_[i] = {after.force - before.force, after.moment - before.moment};
-  }
-  UpdateMassProperties(out.point_masses);
-  const double m = s.mass;
-  const Vector3& r_g = s.center_of_gravity;
-
-  // Hydrostatics (Zehner 1993 Eq 10-11): weight at the CG, buoyancy at the centre of the submerged
-  // volume.
-  UpdateHydrostatics(R_WB, p_WB, &s);
-  const Vector3 g_S = s.R_WS.transpose() * water_.gravity_W();
-  wrenches_.weight = Wrench{};
-  wrenches_.weight.AddForceAt(m * g_S, r_g);
-  wrenches_.buoyancy = Wrench{};
-  wrenches_.buoyancy.AddForceAt(-water_.density() * s.submerged_volume * g_S, s.center_of_buoyancy);
-
-  Vector6 tau = wrenches_.weight.ToVector() + wrenches_.buoyancy.ToVector() + out.wrench.ToVector();
-
-  // Hydrodynamic coefficient terms, written as H(ν_r) ν_r with one factor of each term kept for
-  // the end of the substep (ChooseImplicitFactor); terms without a velocity factor are explicit.
-  const Vector6& nu_r = s.nu_r;
-  double values[12 + kControlSlots];  // the factors a term can have: ν_r, |ν_r|, controls
+void HydrodynamicsAction::SumTerms(const Vector6& nu_r, const double* coefficients,
+                                   double* sums) const {
+  // The coefficient terms, written as H(ν_r) ν_r with one factor of each term kept for the end of
+  // the substep (ChooseImplicitFactor); terms without a velocity factor are explicit.
+  double values[kValueCount];  // the factors a term can have
   for (int i = 0; i < 6; ++i) {
-    values[i] = nu_r[i];
-    values[6 + i] = std::abs(nu_r[i]);
+    values[kValueVelocity + i] = nu_r[i];
+    values[kValueAbsVelocity + i] = std::abs(nu_r[i]);
   }
-  for (int i = 0; i < kControlSlots; ++i) values[12 + i] = controls_[i];
-  Matrix6 H = Matrix6::Zero();
-  Vector6 tau_terms = Vector6::Zero();
-  for (const CompiledTerm& term : terms_) {
-    double product = term.coefficient;
-    for (int i = 0; i < term.count; ++i) product *= values[term.slots[i]];
-    if (term.implicit_velocity >= 0) {
-      H(term.output, term.implicit_velocity) += product;
-    } else {
-      tau_terms[term.output] += product;
-    }
+  for (int i = 0; i < kControlSlots; ++i) values[kValueControl + i] = controls_[i];
+  values[kValueOne] = 1.0;
+  const CompiledTerm* t = terms_.data();
+  const double* c = coefficients;
+  for (const CompiledTerm* end = terms_.data() + terms_end_[0]; t != end; ++t, ++c) {
+    sums[t->sum] += *c;
   }
+  for (const CompiledTerm* end = terms_.data() + terms_end_[1]; t != end; ++t, ++c) {
+    sums[t->sum] += *c * values[t->slots[0]];
+  }
+  for (const CompiledTerm* end = terms_.data() + terms_end_[2]; t != end; ++t, ++c) {
+    sums[t->sum] += *c * values[t->slots[0]] * values[t->slots[1]];
+  }
+  for (const CompiledTerm* end = terms_.data() + terms_end_[3]; t != end; ++t, ++c) {
+    sums[t->sum] += *c * values[t->slots[0]] * values[t->slots[1]] * values[t->slots[2]];
+  }
+  for (const CompiledTerm* end = terms_.data() + terms_end_[4]; t != end; ++t, ++c) {
+    sums[t->sum] +=
+        *c * values[t->slots[0]] * values[t->slots[1]] * values[t->slots[2]] * values[t->slots[3]];
+  }
+}
 
+void HydrodynamicsAction::AddCrossFlow(const Vector6& nu_r, double scale, double* H_data) const {
   // Zehner's cross-flow drag (Appendix C, cf_sway/cf_heave/cf_pitch/cf_yaw): at station x the
   // flow (v + x r, w − x q) meets drag ½ρ(C_dy h (v+xr)² + C_dz b (w−xq)²) per metre along the
   // local flow direction; trapezoid rule along the hull. Each station adds −k [1 x]ᵀ[1 x] to the
   // sway-yaw block and −k [1 −x]ᵀ[1 −x] to the heave-pitch block: dissipative by construction.
   const auto& stations = model_.cross_flow.stations;
+  if (stations.empty()) return;
+  Eigen::Map<Matrix6> H(H_data);
   const double half_rho = 0.5 * water_.density();
   for (size_t i = 0; i < stations.size(); ++i) {
     const CrossFlowStation& st = stations[i];
@@ -352,7 +366,7 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     const double w_l = nu_r[kHeave] - st.x * nu_r[kPitch];
     const double speed = std::sqrt(v_l * v_l + w_l * w_l);
     if (!(speed > 1e-12)) continue;
-    const double k = half_rho * station_weights_[i] *
+    const double k = scale * half_rho * station_weights_[i] *
                      (model_.cross_flow.drag_coefficient_y * st.height * v_l * v_l +
                       model_.cross_flow.drag_coefficient_z * st.breadth * w_l * w_l) /
                      speed;
@@ -366,63 +380,144 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     H(kPitch, kHeave) += k * x;
     H(kPitch, kPitch) -= k * x * x;
   }
-  if (settings_.scale_damping_with_wetted_fraction) {
-    H *= s.wetted_fraction;
-    tau_terms *= s.wetted_fraction;
-  }
-  tau += tau_terms;
+}
 
-  // Coriolis-centripetal terms in the relative-velocity form (valid for an irrotational current,
-  // Fossen 2011 §10.3; C_RB independent of the linear velocity).
-  const Matrix6 C_RB = RigidBodyCoriolis(m, r_g, inertia_O_, nu_r.tail<3>());
-  Matrix6 C = C_RB;
-  Matrix6 C_A = Matrix6::Zero();
-  if (model_.added_mass.coriolis) {
-    C_A = AddedMassCoriolis(added_mass_O_, nu_r);
-    C += C_A;
+void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
+  const double dt = double(bullet_dt);
+  if (!(dt > 0)) return;
+
+  VehicleState& s = state_;
+  BodyReading body;
+  ReadState(&s, &body);
+  const Matrix3& R_WB = body.R_WB;
+
+  // Effectors: actuators, ballast, payloads, the skirt.
+  EffectorOutput& out = effector_output_;
+  out.wrench = Wrench{};
+  out.contact_wrench = Wrench{};
+  out.point_masses.clear();
+  const EffectorContext ctx{dt, s, water_};
+  for (size_t i = 0; i < effectors_.size(); ++i) {
+    const Wrench before = out.wrench + out.contact_wrench;
+    effectors_[i]->Step(ctx, &out);
+    const Wrench after = out.wrench + out.contact_wrench;
+    effector_wrenches_[i] = {after.force - before.force, after.moment - before.moment};
   }
+  // Without payloads the mass matrix stays what the last payload-free substep left.
+  if (!out.point_masses.empty() || has_payloads_) {
+    UpdateMassProperties(out.point_masses);
+    has_payloads_ = !out.point_masses.empty();
+  }
+  const double m = s.mass;
+  const Vector3& r_g = s.center_of_gravity;
+
+  // Hydrostatics (Zehner 1993 Eq 10-11): weight at the CG, buoyancy at the centre of the submerged
+  // volume.
+  UpdateHydrostatics(R_WB, body.p_WB, &s);
+  const Vector3 g_S = s.R_WS.transpose() * water_.gravity_W();
+  const Vector3 weight = m * g_S;
+  const Vector3 buoyancy = -water_.density() * s.submerged_volume * g_S;
+  wrenches_.weight = {weight, r_g.cross(weight)};
+  wrenches_.buoyancy = {buoyancy, s.center_of_buoyancy.cross(buoyancy)};
+  wrenches_.effectors = out.wrench;
+  wrenches_.contact = out.contact_wrench;
+  Vector6 tau;
+  tau << weight + buoyancy + out.wrench.force,
+      wrenches_.weight.moment + wrenches_.buoyancy.moment + out.wrench.moment;
+
+  // Hydrodynamic coefficient terms, written as H(ν_r) ν_r with one factor of each term kept for
+  // the end of the substep (ChooseImplicitFactor); terms without a velocity factor are explicit.
+  const Vector6 nu_r = s.nu_r;
+  damping_scale_ = settings_.scale_damping_with_wetted_fraction ? s.wetted_fraction : 1.0;
+  if (dt != scaled_for_dt_ || damping_scale_ != scaled_for_damping_scale_) {
+    // Implicit terms go into the matrix as −dt·H, explicit ones into the right side as +dt·τ.
+    for (size_t i = 0; i < terms_.size(); ++i) {
+      const double k = dt * damping_scale_ * term_coefficients_[i];
+      scaled_coefficients_[i] = terms_[i].implicit ? -k : k;
+    }
+    scaled_for_dt_ = dt;
+    scaled_for_damping_scale_ = damping_scale_;
+  }
+  // work = [M − dt H(ν_r) (column-major), dt × explicit terms]: the terms sum straight into it.
+  double work[kTermSumCount];
+  Eigen::Map<Matrix6> lhs(work);
+  lhs = mass_matrix_;
+  for (int i = kTermSumExplicit; i < kTermSumCount; ++i) work[i] = 0;
+  SumTerms(nu_r, scaled_coefficients_.data(), work);
+  AddCrossFlow(nu_r, -dt * damping_scale_, work);
 
   // Linearly implicit step:  (M + dt (C(ν_r) − H(ν_r))) ν_r⁺ = M ν_r + dt τ.
   // With C skew-symmetric, ν⁺ᵀ C ν⁺ = 0, so the Coriolis terms cannot add energy; with H a drag
-  // matrix the step cannot reverse a velocity (docs/integration.md).
+  // matrix the step cannot reverse a velocity (docs/integration.md). C is the sum of C_RB (in the
+  // relative-velocity form, valid for an irrotational current, Fossen 2011 §10.3) and C_A; its
+  // blocks are added to the matrix directly (see RigidBodyCoriolis and AddedMassCoriolis).
   const Matrix6& M = mass_matrix_;
-  const Matrix6 lhs = M + dt * (C - H);
-  const Vector6 rhs = M * nu_r + dt * tau;
-  const Vector6 nu_r_next = lhs.partialPivLu().solve(rhs);
+  {
+    // C_RB's blocks: m S(ω), −m S(ω)S(r_g), m S(r_g)S(ω), −S(I_o ω), with
+    // S(a)S(b) = b aᵀ − (a·b) I.
+    const Vector3 w = nu_r.tail<3>();
+    const double dt_m = dt * m;
+    AddSkew(dt_m, w, 0, 0, &lhs);
+    const double w_dot_r = w.dot(r_g);
+    for (int j = 0; j < 3; ++j) {
+      for (int i = 0; i < 3; ++i) {
+        const double sw_sr = r_g[i] * w[j] - (i == j ? w_dot_r : 0.0);  // (S(ω)S(r_g))_ij
+        lhs(i, 3 + j) -= dt_m * sw_sr;
+        lhs(3 + j, i) += dt_m * sw_sr;
+      }
+    }
+    AddSkew(-dt, inertia_O_ * w, 3, 3, &lhs);
+    if (model_.added_mass.coriolis) {
+      const Vector6 a = added_mass_O_ * nu_r;
+      AddSkew(-dt, a.head<3>(), 0, 3, &lhs);
+      AddSkew(-dt, a.head<3>(), 3, 0, &lhs);
+      AddSkew(-dt, a.tail<3>(), 3, 3, &lhs);
+    }
+  }
+  const Vector6 rhs = M * nu_r + dt * tau + Eigen::Map<const Vector6>(work + kTermSumExplicit);
+  Vector6 nu_r_next;
+  if (!internal::SolveWithoutPivoting<6>(lhs, rhs, &nu_r_next)) {
+    nu_r_next = Matrix6(lhs).partialPivLu().solve(rhs);
+  }
   if (!nu_r_next.allFinite()) return;  // bad input upstream (an effector's NaN): leave the body
 
-  // Diagnostics, with the velocity the substep ends with.
-  wrenches_.damping = Wrench::FromVector(H * nu_r_next + tau_terms);
-  wrenches_.rigid_body_coriolis = Wrench::FromVector(-C_RB * nu_r_next);
-  wrenches_.added_mass_coriolis = Wrench::FromVector(-C_A * nu_r_next);
-  wrenches_.added_mass_inertia = Wrench::FromVector(-added_mass_O_ * (nu_r_next - nu_r) / dt);
-  wrenches_.effectors = out.wrench;
-  wrenches_.contact = out.contact_wrench;
+  // The remaining diagnostics are computed when asked for (wrenches()).
+  nu_r_start_ = nu_r;
+  substep_dt_ = dt;
+  diagnostics_pending_ = true;
 
   // Back to Bullet. Bullet will next rotate the body by exp(dt S(ω)); express the new body-frame
   // velocity with that orientation so the next substep reads back exactly ν_r⁺
   // (docs/integration.md).
+  // With R = exp(dt S(ω⁺)) the rotation Bullet applies, R_WS⁺ = R R_WS and O sits at R p_BoO_W
+  // from the body origin; since R ω⁺ = ω⁺, the body origin's velocity
+  //   R R_WS ν⁺_lin + v_current − ω⁺ × R p_BoO_W  =  R (R_WS ν⁺_lin − ω⁺ × p_BoO_W) + v_current.
   const Vector3 w_next_W = s.R_WS * nu_r_next.tail<3>();
-  const Matrix3 R_WS_next = RotationFromAngularVelocity(w_next_W, dt) * s.R_WS;
-  const Matrix3 R_WB_next = R_WS_next * model_.R_BS.transpose();
   const Vector3 current_W = s.R_WS * s.current_S;
-  const Vector3 v_O_next_W = R_WS_next * nu_r_next.head<3>() + current_W;
-  const Vector3 v_B_next_W = v_O_next_W - w_next_W.cross(R_WB_next * p_BoO_B_);
+  const Vector3 v_B_next_W =
+      RotateByAngularVelocity(w_next_W, dt,
+                              s.R_WS * nu_r_next.head<3>() - w_next_W.cross(body.p_BoO_W)) +
+      current_W;
 
-  const Matrix3 I_bullet_W = R_WB * bullet_inertia_B_.asDiagonal() * R_WB.transpose();
-  Vector3 impulse_W = bullet_mass_ * (v_B_next_W - v_read_W);
-  Vector3 angular_impulse_W = I_bullet_W * (w_next_W - w_read_W);
+  // Bullet's inertia in W is R_WB diag(I) R_WBᵀ.
+  Vector3 impulse_W = bullet_mass_ * (v_B_next_W - body.v_W);
+  Vector3 angular_impulse_W =
+      R_WB * bullet_inertia_B_.cwiseProduct(R_WB.transpose() * (w_next_W - body.w_W));
+  shadow_v_W_ = v_B_next_W;
+  shadow_w_W_ = w_next_W;
   // Contact-borne forces go in with Bullet's mass, about the body origin.
-  const Vector3 contact_force_W = s.R_WS * out.contact_wrench.force;
-  const Vector3 contact_moment_W =
-      s.R_WS * out.contact_wrench.moment + (R_WB * p_BoO_B_).cross(contact_force_W);
-  impulse_W += dt * contact_force_W;
-  angular_impulse_W += dt * contact_moment_W;
+  if (!out.contact_wrench.force.isZero(0) || !out.contact_wrench.moment.isZero(0)) {
+    const Vector3 contact_force_W = s.R_WS * out.contact_wrench.force;
+    const Vector3 contact_moment_W =
+        s.R_WS * out.contact_wrench.moment + body.p_BoO_W.cross(contact_force_W);
+    impulse_W += dt * contact_force_W;
+    angular_impulse_W += dt * contact_moment_W;
+    shadow_v_W_ += dt * contact_force_W / bullet_mass_;
+    shadow_w_W_ +=
+        R_WB * (R_WB.transpose() * (dt * contact_moment_W)).cwiseQuotient(bullet_inertia_B_);
+  }
   body_->applyCentralImpulse(ToBullet(impulse_W));
   body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
-  shadow_v_W_ = v_B_next_W + dt * contact_force_W / bullet_mass_;
-  shadow_w_W_ = w_next_W;
-  if (!contact_moment_W.isZero(0)) shadow_w_W_ += I_bullet_W.inverse() * (dt * contact_moment_W);
   stored_v_W_ = body_->getLinearVelocity();
   stored_w_W_ = body_->getAngularVelocity();
   // With linear or angular factors (a user's 2-D constraint) Bullet scales the impulse; then the
@@ -435,9 +530,35 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   s.nu.head<3>() += s.current_S;
 }
 
+const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
+  if (diagnostics_pending_) {
+    // The forces of the last substep, with the velocity it ended with.
+    const Vector6& nu_r_next = state_.nu_r;
+    double sums[kTermSumCount] = {};
+    SumTerms(nu_r_start_, term_coefficients_.data(), sums);
+    AddCrossFlow(nu_r_start_, 1.0, sums);
+    const Matrix6 H = damping_scale_ * Eigen::Map<const Matrix6>(sums);
+    const Vector6 explicit_terms =
+        damping_scale_ * Eigen::Map<const Vector6>(sums + kTermSumExplicit);
+    const Matrix6 C_RB =
+        RigidBodyCoriolis(state_.mass, state_.center_of_gravity, inertia_O_, nu_r_start_.tail<3>());
+    wrenches_.damping = Wrench::FromVector(H * nu_r_next + explicit_terms);
+    wrenches_.rigid_body_coriolis = Wrench::FromVector(-C_RB * nu_r_next);
+    wrenches_.added_mass_coriolis =
+        model_.added_mass.coriolis
+            ? Wrench::FromVector(-AddedMassCoriolis(added_mass_O_, nu_r_start_) * nu_r_next)
+            : Wrench{};
+    wrenches_.added_mass_inertia =
+        Wrench::FromVector(-added_mass_O_ * (nu_r_next - nu_r_start_) / substep_dt_);
+    diagnostics_pending_ = false;
+  }
+  return wrenches_;
+}
+
 void HydrodynamicsAction::debugDraw(btIDebugDraw* drawer) {
   if (drawer == nullptr) return;
   const VehicleState& s = state_;
+  const WrenchBreakdown& w = wrenches();
   const Vector3 cg_W = s.PointWorld(s.center_of_gravity);
   const Vector3 cb_W = s.PointWorld(s.center_of_buoyancy);
   const double size = 0.1 * std::cbrt(model_.hydrostatics.displaced_volume);
@@ -448,11 +569,11 @@ void HydrodynamicsAction::debugDraw(btIDebugDraw* drawer) {
     const Vector3 to_W = from_W + k * (s.R_WS * force_S);
     drawer->drawLine(ToBullet(from_W), ToBullet(to_W), color);
   };
-  arrow(cg_W, wrenches_.weight.force, btVector3(1, 0.2f, 0.2f));
-  arrow(cb_W, wrenches_.buoyancy.force, btVector3(0.2f, 0.4f, 1));
-  arrow(s.p_WoO_W, wrenches_.damping.force, btVector3(1, 1, 0.2f));
-  arrow(s.p_WoO_W, wrenches_.effectors.force, btVector3(0.2f, 1, 0.2f));
-  arrow(s.p_WoO_W, wrenches_.added_mass_coriolis.force, btVector3(1, 0.2f, 1));
+  arrow(cg_W, w.weight.force, btVector3(1, 0.2f, 0.2f));
+  arrow(cb_W, w.buoyancy.force, btVector3(0.2f, 0.4f, 1));
+  arrow(s.p_WoO_W, w.damping.force, btVector3(1, 1, 0.2f));
+  arrow(s.p_WoO_W, w.effectors.force, btVector3(0.2f, 1, 0.2f));
+  arrow(s.p_WoO_W, w.added_mass_coriolis.force, btVector3(1, 0.2f, 1));
 }
 
 }  // namespace avalon

@@ -357,7 +357,7 @@ TEST(Dsrv, HoversOnItsVerticalThrusters) {
     rig.Step(0.01);
   }
   EXPECT_NEAR(rig.state().depth, depth0, 0.05);
-  EXPECT_NEAR(rig.state().attitude.pitch, 0, 0.5 * kDeg);
+  EXPECT_NEAR(rig.state().attitude().pitch, 0, 0.5 * kDeg);
   EXPECT_NEAR(fwd.thrust() + aft.thrust(), 200 * 9.81, 0.01 * 200 * 9.81);
   EXPECT_LT(rig.state().nu.head<3>().norm(), 0.005);
   // The transverse pair, pushing opposite ways, turns it on the spot.
@@ -385,7 +385,7 @@ TEST(Dsrv, TurnsAndDivesWithItsShroud) {
   propulsor.SetRpm(202.26);
   propulsor.SetElevation(10 * kDeg);  // tilt the thrust up: bow down
   rig.Run(20, 0.01);
-  EXPECT_LT(rig.state().attitude.pitch, -2 * kDeg);
+  EXPECT_LT(rig.state().attitude().pitch, -2 * kDeg);
   EXPECT_GT(rig.state().depth, 50.5);
 }
 
@@ -436,8 +436,8 @@ TEST(Dsrv, TrimsTo45DegreesAsMomentOverRightingMomentPredicts) {
   trim.SetForwardFraction(f45);
   rig.Run(600, 0.02);
   EXPECT_NEAR(trim.forward_fraction(), f45, 1e-9);
-  EXPECT_NEAR(rig.state().attitude.pitch / kDeg, -45.0, 1.0);  // forward-heavy: bow down
-  EXPECT_NEAR(rig.state().attitude.roll, 0, 0.5 * kDeg);
+  EXPECT_NEAR(rig.state().attitude().pitch / kDeg, -45.0, 1.0);  // forward-heavy: bow down
+  EXPECT_NEAR(rig.state().attitude().roll, 0, 0.5 * kDeg);
 }
 
 }  // namespace

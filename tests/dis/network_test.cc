@@ -128,7 +128,6 @@ VehicleState StateAt(double time, const Vector3& position_ned, double yaw, doubl
   s.time = time;
   s.position_ned = position_ned;
   s.R_NS = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
-  s.attitude.yaw = yaw;
   s.nu << surge, 0, 0, 0, 0, 0;
   return s;
 }

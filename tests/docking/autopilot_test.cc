@@ -77,8 +77,9 @@ PlantResult StationKeep(const Vector3& disturbance_ned, double seconds) {
   in.density = 1025;
   AutopilotOutputs out;
   const double dt = 0.02;
+  EulerAngles attitude;  // yaw only; R_NS follows it
   for (int i = 0; i < int(seconds / dt); ++i) {
-    s.R_NS = RotationFromEuler(s.attitude);
+    s.R_NS = RotationFromEuler(attitude);
     pilot.Update(dt, in, &out);
     const Wrench tau = allocator.Achieved(out.fractions);
     // Semi-implicit Euler of M ν̇ = τ + disturbance, kinematics in NED with yaw only.
@@ -86,9 +87,9 @@ PlantResult StationKeep(const Vector3& disturbance_ned, double seconds) {
     s.nu.head<3>() += dt * force.cwiseQuotient(M.diagonal().head<3>());
     s.nu(5) += dt * tau.moment.z() / M(5, 5);
     s.position_ned += dt * s.R_NS * s.nu.head<3>();
-    s.attitude.yaw += dt * s.nu(5);
+    attitude.yaw += dt * s.nu(5);
   }
-  return {goal - s.position_ned, 0.3 - s.attitude.yaw};
+  return {goal - s.position_ned, 0.3 - attitude.yaw};
 }
 
 TEST(Autopilot, StationKeepingSettlesOnTheGoal) {

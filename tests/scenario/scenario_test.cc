@@ -202,7 +202,7 @@ TEST(DockingScenario, ThirtyDegreeListIsMatedUsingTrimAcrossTheSubmarine) {
   const ScenarioSummary r = runner.Summary();
   EXPECT_GT(r.phase_times[int(MatingPhase::kSealed)], 0);
   EXPECT_FALSE(r.mating_failed);
-  EXPECT_NEAR(std::abs(runner.dsrv_state().attitude.pitch), 30 * M_PI / 180, 0.5 * M_PI / 180);
+  EXPECT_NEAR(std::abs(runner.dsrv_state().attitude().pitch), 30 * M_PI / 180, 0.5 * M_PI / 180);
   EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
 }
 

@@ -22,6 +22,7 @@
 // (a sleeping body would ignore the current). The destructor gives gravity back.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -101,7 +102,10 @@ class HydrodynamicsAction : public btActionInterface {
   /// State after the last substep (pose at the end of the substep, velocity after this action's
   /// update); before the first substep, the body as it was given.
   const VehicleState& state() const { return state_; }
-  const WrenchBreakdown& wrenches() const { return wrenches_; }
+  /// The forces of the last substep. The damping, Coriolis and added-mass parts are computed on
+  /// the first call after a substep (a substep does not spend time on diagnostics nobody reads),
+  /// so this is not safe to call from two threads at once.
+  const WrenchBreakdown& wrenches() const;
   /// Mass matrix M_RB + M_A about O in S, with the payloads of the last substep.
   const Matrix6& mass_matrix() const { return mass_matrix_; }
   /// Kinetic energy of body and entrained water: ½ νᵀ M_RB ν + ½ ν_rᵀ M_A ν_r [J].
@@ -117,10 +121,23 @@ class HydrodynamicsAction : public btActionInterface {
 
  private:
   void AddEffectorImpl(std::unique_ptr<Effector> effector);
-  void ReadState(VehicleState* state) const;
+  /// The Bullet body as a substep reads it: pose of B in W and the velocity of ReadBodyVelocity.
+  struct BodyReading {
+    Matrix3 R_WB;
+    Vector3 p_WB;
+    Vector3 v_W;
+    Vector3 w_W;
+    Vector3 p_BoO_W;  ///< O from the body origin, W
+  };
+  void ReadState(VehicleState* state, BodyReading* body) const;
   /// Body velocity of its origin and angular velocity [m/s, rad/s], W (see shadow_v_W_).
   void ReadBodyVelocity(Vector3* v_W, Vector3* w_W) const;
   void UpdateMassProperties(const std::vector<PointMass>& payloads);
+  /// sums[0, 36) += the implicit terms' H(ν_r) column-major, sums[36, 42) += the explicit terms,
+  /// with the terms' coefficients replaced by `coefficients` (same order as terms_).
+  void SumTerms(const Vector6& nu_r, const double* coefficients, double* sums) const;
+  /// Adds scale × the cross-flow drag's H(ν_r) to a column-major 6×6.
+  void AddCrossFlow(const Vector6& nu_r, double scale, double* H) const;
   /// Submerged volume, wetted fraction and centre of buoyancy of *s for the body pose.
   void UpdateHydrostatics(const Matrix3& R_WB, const Vector3& p_WB, VehicleState* s) const;
 
@@ -137,25 +154,47 @@ class HydrodynamicsAction : public btActionInterface {
   // Constant after construction.
   Matrix6 added_mass_O_;                 ///< M_A about O
   Vector3 p_BoO_B_;                      ///< O in the body frame
+  bool body_axes_are_sname_;             ///< R_BS is the identity (the common "FRD")
   double bullet_mass_;                   ///< what Bullet holds
   Vector3 bullet_inertia_B_;             ///< diagonal inertia Bullet holds, about its origin
   std::vector<double> station_weights_;  ///< trapezoid weights of the cross-flow stations
-  /// A coefficient term ready for the substep: the factors evaluated at the start of the substep
-  /// (slots into [ν_r, |ν_r|, controls]) and the velocity kept for its end (-1: explicit term).
-  struct CompiledTerm {
-    double coefficient = 0;
-    int output = 0;
-    int implicit_velocity = -1;
-    int count = 0;
-    int slots[HydroTerm::kMaxFactors] = {};
+  // A coefficient term ready for the substep: coefficient × four factors evaluated at the start
+  // of the substep (slots into the values below; unused slots hold 1), summed into H(output, v)
+  // when velocity v is kept for the end of the substep, else into the explicit terms.
+  enum ValueSlot : std::uint8_t {
+    kValueVelocity = 0,     // ν_r
+    kValueAbsVelocity = 6,  // |ν_r|
+    kValueControl = 12,     // controls_
+    kValueOne = 12 + kControlSlots,
+    kValueCount
   };
-  std::vector<CompiledTerm> terms_;
+  static constexpr int kTermSumExplicit = 36;  // sums: H column-major, then the explicit terms
+  static constexpr int kTermSumCount = 42;
+  struct CompiledTerm {
+    bool implicit = false;
+    std::uint8_t sum = 0;
+    std::uint8_t slots[HydroTerm::kMaxFactors] = {};
+  };
+  std::vector<CompiledTerm> terms_;  ///< those with n factors end at terms_end_[n]
+  int terms_end_[HydroTerm::kMaxFactors + 1] = {};
+  std::vector<double> term_coefficients_;    ///< of terms_, contiguous for the substep's loop
+  std::vector<double> scaled_coefficients_;  ///< −dt·s·c (implicit) or dt·s·c (explicit) ...
+  double scaled_for_dt_ = 0;                 ///< ... for this dt and damping scale s
+  double scaled_for_damping_scale_ = 0;
+  bool hull_is_always_submerged_ = true;  ///< a SubmergedHull: hydrostatics are constant
 
   // Updated each substep.
   VehicleState state_;
-  WrenchBreakdown wrenches_;
   Matrix6 mass_matrix_;
-  Matrix3 inertia_O_;  ///< rigid-body inertia about O with payloads, S
+  Matrix3 inertia_O_;          ///< rigid-body inertia about O with payloads, S
+  bool has_payloads_ = false;  ///< the last substep had point masses (mass_matrix_ includes them)
+  // What wrenches() needs of the last substep: the velocity it started from, its length and the
+  // damping scale (the wetted fraction, or 1).
+  Vector6 nu_r_start_ = Vector6::Zero();
+  double damping_scale_ = 1;
+  double substep_dt_ = 0;
+  mutable WrenchBreakdown wrenches_;
+  mutable bool diagnostics_pending_ = false;
   int saved_flags_ = 0;
   // The velocity this action last gave the body, in double, and what Bullet stored of it. When
   // Bullet's velocity is still exactly what was stored (no contact, no user change), the action

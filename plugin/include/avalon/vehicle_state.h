@@ -13,7 +13,6 @@ struct VehicleState {
   Vector3 p_WoO_W = Vector3::Zero();       ///< reference point O in the world [m]
   Matrix3 R_NS = Matrix3::Identity();      ///< SNAME body frame in NED
   Vector3 position_ned = Vector3::Zero();  ///< O in NED from the water's origin [m] (n, e, d)
-  EulerAngles attitude;                    ///< φ θ ψ [rad]
   double depth = 0;                        ///< of O [m]
   // Velocities of O, in S.
   Vector6 nu = Vector6::Zero();         ///< over ground [u v w p q r] [m/s, rad/s]
@@ -27,6 +26,8 @@ struct VehicleState {
   Vector3 center_of_buoyancy = Vector3::Zero();  ///< of the submerged part, r_OB [m], S
   double wetted_fraction = 1;                    ///< submerged / displaced volume, in [0, 1]
 
+  /// φ θ ψ of R_NS [rad] (frames.h), computed on each call.
+  EulerAngles attitude() const { return EulerFromRotation(R_NS); }
   /// Speed over ground [m/s].
   double Speed() const { return nu.head<3>().norm(); }
   /// Speed through the water [m/s].

@@ -19,11 +19,11 @@ void StepHeld(VehicleRig& rig, const ManoeuvreSettings& s, bool hold_pitch,
               bool hold_heading = false) {
   const VehicleState& st = rig.state();
   if (hold_pitch && (s.pitch_hold_gain != 0 || s.pitch_rate_hold_gain != 0)) {
-    rig.vehicle().SetSternPlane(s.pitch_hold_gain * st.attitude.pitch +
+    rig.vehicle().SetSternPlane(s.pitch_hold_gain * st.attitude().pitch +
                                 s.pitch_rate_hold_gain * st.nu(4));
   }
   if (hold_heading && (s.heading_hold_gain != 0 || s.heading_rate_hold_gain != 0)) {
-    rig.vehicle().SetRudder(s.heading_hold_gain * WrapAngle(st.attitude.yaw - s.heading) +
+    rig.vehicle().SetRudder(s.heading_hold_gain * WrapAngle(st.attitude().yaw - s.heading) +
                             s.heading_rate_hold_gain * st.nu(5));
   }
   rig.Step(s.time_step);
@@ -79,7 +79,7 @@ ZigZagResult ZigZag(const ManoeuvreSettings& s, double deflection, double switch
     vertical ? rig->vehicle().SetSternPlane(angle) : rig->vehicle().SetRudder(angle);
   };
   auto angle_now = [&] {
-    return vertical ? rig->state().attitude.pitch : rig->state().attitude.yaw;
+    return vertical ? rig->state().attitude().pitch : rig->state().attitude().yaw;
   };
   const double speed0 = rig->state().SpeedThroughWater();
   Unwrapper unwrap;
@@ -149,8 +149,8 @@ StraightLineResult RunStraightLine(const ManoeuvreSettings& settings) {
   StraightLineResult r;
   r.speed = st.SpeedThroughWater();
   r.surge = st.nu_r(0);
-  r.roll = st.attitude.roll;
-  r.pitch = st.attitude.pitch;
+  r.roll = st.attitude().roll;
+  r.pitch = st.attitude().pitch;
   r.depth_rate = tail > 0 ? (st.depth - depth_before) / tail : 0;
   r.speed_change = std::abs(st.nu_r(0) - u_before);
   return r;
@@ -163,7 +163,7 @@ TurningCircleResult RunTurningCircle(const ManoeuvreSettings& s, double rudder) 
   const VehicleState& st = rig->state();
   const Vector3 start = st.position_ned;
   const double depth0 = st.depth;
-  const double psi0 = st.attitude.yaw;
+  const double psi0 = st.attitude().yaw;
   // Axes of the approach: along and across the initial heading (across = to starboard).
   const Vector3 along(std::cos(psi0), std::sin(psi0), 0);
   const Vector3 across(-std::sin(psi0), std::cos(psi0), 0);
@@ -173,7 +173,7 @@ TurningCircleResult RunTurningCircle(const ManoeuvreSettings& s, double rudder) 
   bool at90 = false;
   for (double t = 0; t < s.max_time; t += s.time_step) {
     StepHeld(*rig, s, true);
-    const double turned = std::abs(unwrap.Update(st.attitude.yaw));
+    const double turned = std::abs(unwrap.Update(st.attitude().yaw));
     const Vector3 d = st.position_ned - start;
     if (!at90 && turned >= kPi / 2) {
       r.advance = d.dot(along);
@@ -191,7 +191,7 @@ TurningCircleResult RunTurningCircle(const ManoeuvreSettings& s, double rudder) 
   r.steady_radius = std::abs(r.steady_turn_rate) > 1e-9
                         ? r.steady_speed / std::abs(r.steady_turn_rate)
                         : INFINITY;
-  r.steady_roll = st.attitude.roll;
+  r.steady_roll = st.attitude().roll;
   r.depth_change = st.depth - depth0;
   return r;
 }

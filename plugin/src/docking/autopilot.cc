@@ -173,10 +173,10 @@ void Autopilot::StationControl(double dt, const AutopilotInputs& in, const Vecto
   tau->force = M_lin * a_S;
   // Heading and (optionally) pitch, PD on the Euler angle errors.
   const Matrix3 M_ang = in.mass_matrix.bottomRightCorner<3, 3>();
-  const double e_psi = WrapAngle(heading - s.attitude.yaw);
+  const double e_psi = WrapAngle(heading - s.attitude().yaw);
   tau->moment.z() = M_ang(2, 2) * (wa * wa * e_psi - 2 * zeta * wa * omega.z());
   if (control_pitch) {
-    const double e_theta = pitch - s.attitude.pitch;
+    const double e_theta = pitch - s.attitude().pitch;
     tau->moment.y() = M_ang(1, 1) * (wa * wa * e_theta - 2 * zeta * wa * omega.y());
   }
 }
@@ -209,12 +209,12 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
         tau.force += in.mass_matrix(2, 2) * (s.R_NS.transpose() * Vector3(0, 0, a_down));
       }
       if (hold_.hold_heading) {
-        const double e_psi = WrapAngle(hold_.heading - s.attitude.yaw);
+        const double e_psi = WrapAngle(hold_.heading - s.attitude().yaw);
         tau.moment.z() = in.mass_matrix(5, 5) * (wa * wa * e_psi - 2 * zeta * wa * s.nu(5));
       }
       // Pitch level (the hover thrusters), so depth changes do not tilt the vehicle.
       tau.moment.y() =
-          in.mass_matrix(4, 4) * (-wa * wa * s.attitude.pitch - 2 * zeta * wa * s.nu(4));
+          in.mass_matrix(4, 4) * (-wa * wa * s.attitude().pitch - 2 * zeta * wa * s.nu(4));
       if (hold_.hold_speed) {
         const double e_u = hold_.speed - s.nu_r(0);
         integral_.x() = std::clamp(integral_.x() + e_u * dt, -50.0, 50.0);
@@ -254,9 +254,9 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
                        seat_.attitude.pitch, true, settings_.transit_speed, &tau);
         const bool captured =
             (s.position_ned - hover_O).norm() < settings_.capture_radius &&
-            std::abs(WrapAngle(landing_heading_ - s.attitude.yaw)) < settings_.capture_heading &&
-            std::abs(s.attitude.roll - seat_.attitude.roll) < settings_.capture_attitude &&
-            std::abs(s.attitude.pitch - seat_.attitude.pitch) < settings_.capture_attitude;
+            std::abs(WrapAngle(landing_heading_ - s.attitude().yaw)) < settings_.capture_heading &&
+            std::abs(s.attitude().roll - seat_.attitude.roll) < settings_.capture_attitude &&
+            std::abs(s.attitude().pitch - seat_.attitude.pitch) < settings_.capture_attitude;
         captured_for_ = captured ? captured_for_ + dt : 0;
         if (captured_for_ >= settings_.capture_time) stage_ = 1;
       } else if (stage_ == 1) {
@@ -273,7 +273,7 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
         // Heading still held: differential sway thrust makes no net side force, so no heel.
         const double yaw_moment =
             in.mass_matrix(5, 5) *
-            (wa * wa * WrapAngle(landing_heading_ - s.attitude.yaw) - 2 * zeta * wa * s.nu(5));
+            (wa * wa * WrapAngle(landing_heading_ - s.attitude().yaw) - 2 * zeta * wa * s.nu(5));
         // Plus velocity matching with the seat (a moving submarine): damping only, no position
         // term to fight the friction with.
         const Vector3 v_O_ned = s.R_NS * s.nu.head<3>();

@@ -453,8 +453,8 @@ void ScenarioRunner::UpdateControls() {
   }
   const Vector3 gb = s.center_of_gravity - s.center_of_buoyancy;
   const double bg = std::max(0.0, gb.z());
-  const double e_roll = controls_.roll_target - s.attitude.roll;
-  const double e_pitch = controls_.pitch_target - s.attitude.pitch;
+  const double e_roll = controls_.roll_target - s.attitude().roll;
+  const double e_pitch = controls_.pitch_target - s.attitude().pitch;
   // Slow next to the trim's transfer rate and the roll period, so the loop does not hunt.
   constexpr double kTrimIntegralTime = 60.0;  // [s]
   constexpr double kTrimIntegralLimit = 0.1;  // [rad]
@@ -603,9 +603,9 @@ void ScenarioRunner::WriteTelemetryRow() {
                      MatingPhaseName(mating_->phase()).data(),
                      GuidanceModeName(autopilot_->mode()).data(), autopilot_->landing_stage());
   for (int i = 0; i < 3; ++i) put(s.position_ned(i));
-  put(s.attitude.roll);
-  put(s.attitude.pitch);
-  put(s.attitude.yaw);
+  put(s.attitude().roll);
+  put(s.attitude().pitch);
+  put(s.attitude().yaw);
   for (int i = 0; i < 6; ++i) put(s.nu(i));
   for (int i = 0; i < 3; ++i) put(s.nu_r(i));
   put(s.mass);
