@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "avalon/coefficients.h"
 #include "avalon/effector.h"
 #include "support/models.h"
 #include "support/test_world.h"
@@ -115,6 +117,42 @@ TEST(HydrodynamicsAction, SphereHullSurfacesAndFloatsAtArchimedesDraft) {
   world.Run(120.0);
   EXPECT_NEAR(action.state().depth, 0.0, 0.01);
   EXPECT_NEAR(action.state().wetted_fraction, 0.5, 0.01);
+}
+
+TEST(HydrodynamicsAction, WrenchesStayThoseOfTheLastSubstep) {
+  // The diagnostics are evaluated on demand: a control or velocity changed after the substep
+  // must not leak into them.
+  VehicleModel model = testing::SpheroidModel(1.6, 0.19);
+  for (const char* name : {"Yv|v|", "Nr|r|", "Yuudr", "Nuudr"}) {
+    ParsedCoefficient p;
+    std::string error;
+    ASSERT_TRUE(ParseCoefficientName(name, &p, &error)) << error;
+    p.term.coefficient = -20.0;
+    model.terms.push_back(p.term);
+  }
+  auto step = [&](bool meddle) {
+    TestWorld world;
+    auto& action = world.AddVehicle(model, Vector3(0, 0, 20));
+    Vector6 nu;
+    nu << 1.5, 0.2, 0.0, 0.0, 0.0, 0.1;
+    world.SetBodyVelocity(action, nu);
+    action.SetControl(kRudder, 0.1);
+    world.Run(1.0 / 240.0);
+    if (meddle) {
+      action.SetControl(kRudder, -0.3);
+      world.SetBodyVelocity(action, -nu);
+      action.RefreshState();
+    }
+    return action.wrenches();
+  };
+  const WrenchBreakdown read_at_once = step(false);
+  const WrenchBreakdown read_later = step(true);
+  EXPECT_GT(read_at_once.damping.force.norm(), 1.0);
+  EXPECT_EQ(read_later.damping.force, read_at_once.damping.force);
+  EXPECT_EQ(read_later.damping.moment, read_at_once.damping.moment);
+  EXPECT_EQ(read_later.added_mass_coriolis.moment, read_at_once.added_mass_coriolis.moment);
+  EXPECT_EQ(read_later.rigid_body_coriolis.force, read_at_once.rigid_body_coriolis.force);
+  EXPECT_EQ(read_later.added_mass_inertia.force, read_at_once.added_mass_inertia.force);
 }
 
 }  // namespace

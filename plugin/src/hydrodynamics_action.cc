@@ -244,6 +244,7 @@ Effector* HydrodynamicsAction::FindEffector(std::string_view name) const {
 void HydrodynamicsAction::SetControl(ControlSlot slot, double value) {
   if (slot >= kControlSlots) throw std::invalid_argument("SetControl: no such control slot");
   if (!std::isfinite(value)) throw std::invalid_argument("SetControl: value must be finite");
+  if (diagnostics_pending_) wrenches();  // they belong to the controls of the last substep
   controls_[slot] = value;
 }
 
@@ -286,6 +287,7 @@ void HydrodynamicsAction::ReadState(VehicleState* s, BodyReading* body) const {
 }
 
 void HydrodynamicsAction::RefreshState() {
+  if (diagnostics_pending_) wrenches();  // they belong to the velocity the last substep ended with
   BodyReading body;
   ReadState(&state_, &body);  // mass and CG stay as the last substep (or the constructor) left them
   UpdateHydrostatics(body.R_WB, body.p_WB, &state_);
