@@ -397,6 +397,7 @@ void HydrodynamicsAction::AddCrossFlow(const Vector6& nu_r, double scale, double
 void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const double dt = double(bullet_dt);
   if (!(dt > 0)) return;
+  diagnostics_pending_ = false;  // superseded: this substep overwrites what they were made of
 
   VehicleState& s = state_;
   BodyReading body;
@@ -437,8 +438,7 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   tau << weight + buoyancy + out.wrench.force,
       wrenches_.weight.moment + wrenches_.buoyancy.moment + out.wrench.moment;
 
-  // Hydrodynamic coefficient terms, written as H(ν_r) ν_r with one factor of each term kept for
-  // the end of the substep (ChooseImplicitFactor); terms without a velocity factor are explicit.
+  // Hydrodynamic coefficient terms and cross-flow drag (SumTerms, AddCrossFlow).
   const Vector6 nu_r = s.nu_r;
   damping_scale_ = settings_.scale_damping_with_wetted_fraction ? s.wetted_fraction : 1.0;
   if (dt != scaled_for_dt_ || damping_scale_ != scaled_for_damping_scale_) {

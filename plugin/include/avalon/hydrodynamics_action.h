@@ -158,9 +158,10 @@ class HydrodynamicsAction : public btActionInterface {
   double bullet_mass_;                   ///< what Bullet holds
   Vector3 bullet_inertia_B_;             ///< diagonal inertia Bullet holds, about its origin
   std::vector<double> station_weights_;  ///< trapezoid weights of the cross-flow stations
-  // A coefficient term ready for the substep: coefficient × four factors evaluated at the start
-  // of the substep (slots into the values below; unused slots hold 1), summed into H(output, v)
-  // when velocity v is kept for the end of the substep, else into the explicit terms.
+  // A coefficient term ready for the substep: its coefficient (term_coefficients_) times up to four
+  // factors evaluated at the start of the substep (slots into the values below; unused slots
+  // hold 1), summed into H(output, v) when velocity v is kept for the end of the substep, else
+  // into the explicit terms.
   enum ValueSlot : std::uint8_t {
     kValueVelocity = 0,     // ν_r
     kValueAbsVelocity = 6,  // |ν_r|
