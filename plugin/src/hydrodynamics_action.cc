@@ -404,17 +404,19 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   ReadState(&s, &body);
   const Matrix3& R_WB = body.R_WB;
 
-  // Effectors: actuators, ballast, payloads, the skirt.
+  // Effectors: actuators, ballast, payloads, the skirt (without any, the output stays empty).
   EffectorOutput& out = effector_output_;
-  out.wrench = Wrench{};
-  out.contact_wrench = Wrench{};
-  out.point_masses.clear();
-  const EffectorContext ctx{dt, s, water_};
-  for (size_t i = 0; i < effectors_.size(); ++i) {
-    const Wrench before = out.wrench + out.contact_wrench;
-    effectors_[i]->Step(ctx, &out);
-    const Wrench after = out.wrench + out.contact_wrench;
-    effector_wrenches_[i] = {after.force - before.force, after.moment - before.moment};
+  if (!effectors_.empty()) {
+    out.wrench = Wrench{};
+    out.contact_wrench = Wrench{};
+    out.point_masses.clear();
+    const EffectorContext ctx{dt, s, water_};
+    for (size_t i = 0; i < effectors_.size(); ++i) {
+      const Wrench before = out.wrench + out.contact_wrench;
+      effectors_[i]->Step(ctx, &out);
+      const Wrench after = out.wrench + out.contact_wrench;
+      effector_wrenches_[i] = {after.force - before.force, after.moment - before.moment};
+    }
   }
   // Without payloads the mass matrix stays what the last payload-free substep left.
   if (!out.point_masses.empty() || has_payloads_) {
