@@ -266,7 +266,6 @@ VehicleState DemoSession::SubmarineState() const {
   s.p_WoO_W = pose.p_W;
   s.R_NS = ned.R_WN().transpose() * pose.R_WB;
   s.position_ned = ned.PositionNed(pose.p_W);
-  s.attitude() = EulerFromRotation(s.R_NS);
   s.depth = s.position_ned.z();
   const btRigidBody* body = runner_.submarine_body();
   const Matrix3 R_SW = pose.R_WB.transpose();

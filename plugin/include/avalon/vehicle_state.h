@@ -26,8 +26,9 @@ struct VehicleState {
   Vector3 center_of_buoyancy = Vector3::Zero();  ///< of the submerged part, r_OB [m], S
   double wetted_fraction = 1;                    ///< submerged / displaced volume, in [0, 1]
 
-  /// φ θ ψ of R_NS [rad] (frames.h), computed on each call.
-  EulerAngles attitude() const { return EulerFromRotation(R_NS); }
+  /// φ θ ψ of R_NS [rad] (frames.h), computed on each call. Const, so that assigning to it (which
+  /// would do nothing) does not compile: set R_NS instead.
+  const EulerAngles attitude() const { return EulerFromRotation(R_NS); }
   /// Speed over ground [m/s].
   double Speed() const { return nu.head<3>().norm(); }
   /// Speed through the water [m/s].
