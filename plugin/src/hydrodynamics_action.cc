@@ -65,33 +65,6 @@ double AbsorbedTranslationalAddedMass(const Matrix6& M_A, AddedMassAbsorption ab
   return 0.0;
 }
 
-// Rigid-body Coriolis-centripetal matrix about O, independent of the linear velocity
-// (Fossen 2011 eq. 3.57): skew-symmetric, so νᵀ C_RB ν = 0.
-Matrix6 RigidBodyCoriolis(double m, const Vector3& r_g, const Matrix3& I_o, const Vector3& w) {
-  Matrix6 C;
-  const Matrix3 Sw = Skew(w);
-  const Matrix3 Sr = Skew(r_g);
-  C.block<3, 3>(0, 0) = m * Sw;
-  C.block<3, 3>(0, 3) = -m * Sw * Sr;
-  C.block<3, 3>(3, 0) = m * Sr * Sw;
-  C.block<3, 3>(3, 3) = -Skew(I_o * w);
-  return C;
-}
-
-// Added-mass Coriolis-centripetal matrix (Fossen 2011 eq. 6.43): with a1, a2 the linear and
-// angular parts of M_A ν_r, C_A = [0 −S(a1); −S(a1) −S(a2)]. Skew-symmetric; its −S(a1) ν1 block
-// is the Munk moment.
-Matrix6 AddedMassCoriolis(const Matrix6& M_A, const Vector6& nu_r) {
-  const Vector6 a = M_A * nu_r;
-  const Matrix3 S1 = Skew(a.head<3>());
-  Matrix6 C;
-  C.block<3, 3>(0, 0).setZero();
-  C.block<3, 3>(0, 3) = -S1;
-  C.block<3, 3>(3, 0) = -S1;
-  C.block<3, 3>(3, 3) = -Skew(a.tail<3>());
-  return C;
-}
-
 // A(row.., col..) += k S(a), for a 3×3 block of A.
 template <class Matrix>
 void AddSkew(double k, const Vector3& a, int row, int col, Matrix* A) {
@@ -102,6 +75,36 @@ void AddSkew(double k, const Vector3& a, int row, int col, Matrix* A) {
   M(row + 2, col + 1) += k * a.x();
   M(row + 0, col + 2) += k * a.y();
   M(row + 1, col + 2) -= k * a.x();
+}
+
+// A += k C_RB(ω): the rigid-body Coriolis-centripetal matrix about O, independent of the linear
+// velocity (Fossen 2011 eq. 3.57), blocks m S(ω), −m S(ω)S(r_g), m S(r_g)S(ω), −S(I_o ω), with
+// S(a)S(b) = b aᵀ − (a·b) I. Skew-symmetric, so νᵀ C_RB ν = 0.
+template <class Matrix>
+void AddRigidBodyCoriolis(double k, double m, const Vector3& r_g, const Matrix3& I_o,
+                          const Vector3& w, Matrix* A) {
+  const double k_m = k * m;
+  AddSkew(k_m, w, 0, 0, A);
+  const double w_dot_r = w.dot(r_g);
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      const double sw_sr = r_g[i] * w[j] - (i == j ? w_dot_r : 0.0);  // (S(ω)S(r_g))_ij
+      (*A)(i, 3 + j) -= k_m * sw_sr;
+      (*A)(3 + j, i) += k_m * sw_sr;
+    }
+  }
+  AddSkew(-k, I_o * w, 3, 3, A);
+}
+
+// A += k C_A(ν_r): the added-mass Coriolis-centripetal matrix (Fossen 2011 eq. 6.43). With a1, a2
+// the linear and angular parts of M_A ν_r, C_A = [0 −S(a1); −S(a1) −S(a2)]. Skew-symmetric; its
+// −S(a1) ν1 block is the Munk moment.
+template <class Matrix>
+void AddAddedMassCoriolis(double k, const Matrix6& M_A, const Vector6& nu_r, Matrix* A) {
+  const Vector6 a = M_A * nu_r;
+  AddSkew(-k, a.head<3>(), 0, 3, A);
+  AddSkew(-k, a.head<3>(), 3, 0, A);
+  AddSkew(-k, a.tail<3>(), 3, 3, A);
 }
 
 // exp(dt S(ω)) x, by Rodrigues' formula with half-angle factors (accurate at small angles):
@@ -464,30 +467,10 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   // With C skew-symmetric, ν⁺ᵀ C ν⁺ = 0, so the Coriolis terms cannot add energy; with H a drag
   // matrix the step cannot reverse a velocity (docs/integration.md). C is the sum of C_RB (in the
   // relative-velocity form, valid for an irrotational current, Fossen 2011 §10.3) and C_A; its
-  // blocks are added to the matrix directly (see RigidBodyCoriolis and AddedMassCoriolis).
+  // blocks are added to the matrix directly.
   const Matrix6& M = mass_matrix_;
-  {
-    // C_RB's blocks: m S(ω), −m S(ω)S(r_g), m S(r_g)S(ω), −S(I_o ω), with
-    // S(a)S(b) = b aᵀ − (a·b) I.
-    const Vector3 w = nu_r.tail<3>();
-    const double dt_m = dt * m;
-    AddSkew(dt_m, w, 0, 0, &lhs);
-    const double w_dot_r = w.dot(r_g);
-    for (int j = 0; j < 3; ++j) {
-      for (int i = 0; i < 3; ++i) {
-        const double sw_sr = r_g[i] * w[j] - (i == j ? w_dot_r : 0.0);  // (S(ω)S(r_g))_ij
-        lhs(i, 3 + j) -= dt_m * sw_sr;
-        lhs(3 + j, i) += dt_m * sw_sr;
-      }
-    }
-    AddSkew(-dt, inertia_O_ * w, 3, 3, &lhs);
-    if (model_.added_mass.coriolis) {
-      const Vector6 a = added_mass_O_ * nu_r;
-      AddSkew(-dt, a.head<3>(), 0, 3, &lhs);
-      AddSkew(-dt, a.head<3>(), 3, 0, &lhs);
-      AddSkew(-dt, a.tail<3>(), 3, 3, &lhs);
-    }
-  }
+  AddRigidBodyCoriolis(dt, m, r_g, inertia_O_, nu_r.tail<3>(), &lhs);
+  if (model_.added_mass.coriolis) AddAddedMassCoriolis(dt, added_mass_O_, nu_r, &lhs);
   const Vector6 rhs = M * nu_r + dt * tau + Eigen::Map<const Vector6>(work + kTermSumExplicit);
   Vector6 nu_r_next;
   if (!internal::SolveWithoutPivoting<6>(lhs, rhs, &nu_r_next)) {
@@ -554,14 +537,14 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
     const Matrix6 H = damping_scale_ * Eigen::Map<const Matrix6>(sums);
     const Vector6 explicit_terms =
         damping_scale_ * Eigen::Map<const Vector6>(sums + kTermSumExplicit);
-    const Matrix6 C_RB =
-        RigidBodyCoriolis(state_.mass, state_.center_of_gravity, inertia_O_, nu_r_start_.tail<3>());
+    Matrix6 C_RB = Matrix6::Zero();
+    AddRigidBodyCoriolis(1.0, state_.mass, state_.center_of_gravity, inertia_O_,
+                         nu_r_start_.tail<3>(), &C_RB);
+    Matrix6 C_A = Matrix6::Zero();
+    if (model_.added_mass.coriolis) AddAddedMassCoriolis(1.0, added_mass_O_, nu_r_start_, &C_A);
     wrenches_.damping = Wrench::FromVector(H * nu_r_next + explicit_terms);
     wrenches_.rigid_body_coriolis = Wrench::FromVector(-C_RB * nu_r_next);
-    wrenches_.added_mass_coriolis =
-        model_.added_mass.coriolis
-            ? Wrench::FromVector(-AddedMassCoriolis(added_mass_O_, nu_r_start_) * nu_r_next)
-            : Wrench{};
+    wrenches_.added_mass_coriolis = Wrench::FromVector(-C_A * nu_r_next);
     wrenches_.added_mass_inertia =
         Wrench::FromVector(-added_mass_O_ * (nu_r_next - nu_r_start_) / substep_dt_);
     diagnostics_pending_ = false;
