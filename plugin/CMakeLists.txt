@@ -25,6 +25,7 @@ target_sources(avalon PRIVATE
   src/vehicle_file.cc
   src/vehicle_model.cc
   src/water.cc
+  src/internal/compiled_model.cc
   src/internal/config_reader.cc)
 
 # Subsystems.

@@ -44,10 +44,10 @@ if(AVALON_BUILD_TESTS)
     hydrodynamics_action_test.cc
     physics_validation_test.cc
     readme_example_test.cc
-    small_solve_test.cc
+    substep_test.cc
     vehicle_file_test.cc
     water_test.cc)
-  # small_solve_test.cc checks an internal header (plugin/src/internal/).
+  # substep_test.cc checks an internal header (plugin/src/internal/).
   target_include_directories(avalon_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
   add_subdirectory(geometry)
   add_subdirectory(actuators)

@@ -22,7 +22,6 @@
 // (a sleeping body would ignore the current). The destructor gives gravity back.
 #pragma once
 
-#include <cstdint>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -95,7 +94,7 @@ class HydrodynamicsAction : public btActionInterface {
   double control(ControlSlot slot) const { return controls_[slot]; }
 
   btRigidBody* body() const { return body_; }
-  const VehicleModel& model() const { return model_; }
+  const VehicleModel& model() const;
   const Water& water() const { return water_; }
   const HydrodynamicsSettings& settings() const { return settings_; }
 
@@ -120,74 +119,28 @@ class HydrodynamicsAction : public btActionInterface {
   void debugDraw(btIDebugDraw* drawer) override;
 
  private:
+  struct Substep;  // the compiled model and the substep's constants (hydrodynamics_action.cc)
   void AddEffectorImpl(std::unique_ptr<Effector> effector);
-  /// The Bullet body as a substep reads it: pose of B in W and the velocity of ReadBodyVelocity.
-  struct BodyReading {
-    Matrix3 R_WB;
-    Vector3 p_WB;
-    Vector3 v_W;
-    Vector3 w_W;
-    Vector3 p_BoO_W;  ///< O from the body origin, W
-  };
-  void ReadState(VehicleState* state, BodyReading* body) const;
-  /// Body velocity of its origin and angular velocity [m/s, rad/s], W (see shadow_v_W_).
-  void ReadBodyVelocity(Vector3* v_W, Vector3* w_W) const;
-  void UpdateMassProperties(const std::vector<PointMass>& payloads);
-  /// sums[0, 36) += the implicit terms' H(ν_r) column-major, sums[36, 42) += the explicit terms,
-  /// with the terms' coefficients replaced by `coefficients` (same order as terms_).
-  void SumTerms(const Vector6& nu_r, const double* coefficients, double* sums) const;
-  /// Adds scale × the cross-flow drag's H(ν_r) to a column-major 6×6.
-  void AddCrossFlow(const Vector6& nu_r, double scale, double* H) const;
-  /// Submerged volume, wetted fraction and centre of buoyancy of *s for the body pose.
-  void UpdateHydrostatics(const Matrix3& R_WB, const Vector3& p_WB, VehicleState* s) const;
+  /// Reads the body into state_ (pose, ν, ν_r, current); the lanes keep the reading.
+  void ReadState();
+  /// Submerged volume, wetted fraction and centre of buoyancy of state_ for the body pose.
+  void UpdateHydrostatics();
 
   btRigidBody* body_;
-  VehicleModel model_;
   const Water& water_;
   HydrodynamicsSettings settings_;
+  std::unique_ptr<Substep> substep_;
   std::unique_ptr<Hull> hull_;
   std::vector<std::unique_ptr<Effector>> effectors_;
   std::vector<Wrench> effector_wrenches_;
   EffectorOutput effector_output_;
   double controls_[kControlSlots] = {};
-
-  // Constant after construction.
-  Matrix6 added_mass_O_;                 ///< M_A about O
-  Vector3 p_BoO_B_;                      ///< O in the body frame
-  bool body_axes_are_sname_;             ///< R_BS is the identity (the common "FRD")
-  double bullet_mass_;                   ///< what Bullet holds
-  Vector3 bullet_inertia_B_;             ///< diagonal inertia Bullet holds, about its origin
-  std::vector<double> station_weights_;  ///< trapezoid weights of the cross-flow stations
-  // A coefficient term ready for the substep: its coefficient (term_coefficients_) times up to four
-  // factors evaluated at the start of the substep (slots into the values below; unused slots
-  // hold 1), summed into H(output, v) when velocity v is kept for the end of the substep, else
-  // into the explicit terms.
-  enum ValueSlot : std::uint8_t {
-    kValueVelocity = 0,     // ν_r
-    kValueAbsVelocity = 6,  // |ν_r|
-    kValueControl = 12,     // controls_
-    kValueOne = 12 + kControlSlots,
-    kValueCount
-  };
-  static constexpr int kTermSumExplicit = 36;  // sums: H column-major, then the explicit terms
-  static constexpr int kTermSumCount = 42;
-  struct CompiledTerm {
-    bool implicit = false;
-    std::uint8_t sum = 0;
-    std::uint8_t slots[HydroTerm::kMaxFactors] = {};
-  };
-  std::vector<CompiledTerm> terms_;  ///< those with n factors end at terms_end_[n]
-  int terms_end_[HydroTerm::kMaxFactors + 1] = {};
-  std::vector<double> term_coefficients_;    ///< of terms_, contiguous for the substep's loop
-  std::vector<double> scaled_coefficients_;  ///< −dt·s·c (implicit) or dt·s·c (explicit) ...
-  double scaled_for_dt_ = 0;                 ///< ... for this dt and damping scale s
-  double scaled_for_damping_scale_ = 0;
   bool hull_is_always_submerged_ = true;  ///< a SubmergedHull: hydrostatics are constant
+  int saved_flags_ = 0;
 
   // Updated each substep.
   VehicleState state_;
   Matrix6 mass_matrix_;
-  Matrix3 inertia_O_;          ///< rigid-body inertia about O with payloads, S
   bool has_payloads_ = false;  ///< the last substep had point masses (mass_matrix_ includes them)
   // What wrenches() needs of the last substep: the velocity it started from, its length and the
   // damping scale (the wetted fraction, or 1).
@@ -196,16 +149,6 @@ class HydrodynamicsAction : public btActionInterface {
   double substep_dt_ = 0;
   mutable WrenchBreakdown wrenches_;
   mutable bool diagnostics_pending_ = false;
-  int saved_flags_ = 0;
-  // The velocity this action last gave the body, in double, and what Bullet stored of it. When
-  // Bullet's velocity is still exactly what was stored (no contact, no user change), the action
-  // continues from the double values, so a single-precision Bullet does not round away velocity
-  // changes below its resolution (slow approaches to a terminal or current velocity).
-  Vector3 shadow_v_W_ = Vector3::Zero();
-  Vector3 shadow_w_W_ = Vector3::Zero();
-  btVector3 stored_v_W_{0, 0, 0};
-  btVector3 stored_w_W_{0, 0, 0};
-  bool shadow_valid_ = false;
 };
 
 }  // namespace avalon

@@ -1,5 +1,6 @@
-// The substep's 6×6 solver (plugin/src/internal/small_solve.h) against Eigen's pivoting LU.
-#include "internal/small_solve.h"
+// The substep (plugin/src/internal/substep.h): its 6×6 solver against Eigen's pivoting LU, and
+// its four-lane form (the fleet's) against its one-vehicle form (the action's), bit for bit.
+#include "internal/substep.h"
 
 #include <cmath>
 #include <limits>
@@ -31,6 +32,11 @@ Matrix6 SubstepLikeMatrix(std::mt19937_64* rng, double dt) {
   return M + dt * (C + D);
 }
 
+bool Solves(Matrix6 A, const Vector6& b) {
+  Vector6 x;
+  return internal::SolveWithoutPivoting6(A.data(), b.data(), x.data());
+}
+
 TEST(SmallSolve, MatchesPivotingLuOnSubstepMatrices) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -39,8 +45,10 @@ TEST(SmallSolve, MatchesPivotingLuOnSubstepMatrices) {
     const Matrix6 A = SubstepLikeMatrix(&rng, dt);
     Vector6 b;
     for (int i = 0; i < 6; ++i) b[i] = 10 * u(rng);
+    Matrix6 work = A;
     Vector6 x;
-    ASSERT_TRUE(internal::SolveWithoutPivoting<6>(A, b, &x)) << "trial " << trial;
+    ASSERT_TRUE(internal::SolveWithoutPivoting6(work.data(), b.data(), x.data()))
+        << "trial " << trial;
     const Vector6 reference = A.partialPivLu().solve(b);
     EXPECT_LE((x - reference).norm(), 1e-12 * reference.norm()) << "trial " << trial;
     EXPECT_LE((A * x - b).norm(), 1e-12 * b.norm()) << "trial " << trial;
@@ -51,22 +59,20 @@ TEST(SmallSolve, RefusesAMatrixThatNeedsPivoting) {
   Matrix6 A = Matrix6::Identity();
   A(0, 0) = 0;  // first pivot zero: the rows must be swapped
   A(0, 1) = A(1, 0) = 1;
-  Vector6 x;
-  EXPECT_FALSE(internal::SolveWithoutPivoting<6>(A, Vector6::Ones(), &x));
+  EXPECT_FALSE(Solves(A, Vector6::Ones()));
   A(0, 0) = 1e-9;  // tiny against nothing: still far from safe
   A(1, 1) = 1;     // pivot 2 becomes 1 − 1/1e-9: growth, refused by the relative test
-  EXPECT_FALSE(internal::SolveWithoutPivoting<6>(A, Vector6::Ones(), &x));
+  EXPECT_FALSE(Solves(A, Vector6::Ones()));
 }
 
 TEST(SmallSolve, RefusesNonFiniteInput) {
   Matrix6 A = Matrix6::Identity();
   Vector6 b = Vector6::Ones();
-  Vector6 x;
   b[3] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(internal::SolveWithoutPivoting<6>(A, b, &x));
+  EXPECT_FALSE(Solves(A, b));
   b[3] = 1;
   A(2, 4) = std::numeric_limits<double>::infinity();
-  EXPECT_FALSE(internal::SolveWithoutPivoting<6>(A, b, &x));
+  EXPECT_FALSE(Solves(A, b));
 }
 
 }  // namespace

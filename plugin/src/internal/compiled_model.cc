@@ -1,0 +1,265 @@
+#include "internal/compiled_model.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <Eigen/LU>
+
+#include "avalon/added_mass.h"
+#include "avalon/frames.h"
+#include "avalon/water.h"
+
+namespace avalon::internal {
+namespace {
+
+// Picks which factor of a term is taken at the end of the substep (implicit) when the term is
+// written as a matrix times ν_r: the velocity of the term's own degree of freedom if it has one
+// (so Xu|u| becomes damping on u), else a velocity that also appears as |·|, else the last plain
+// velocity. -1 for terms with no plain velocity factor (pure control terms): those are explicit.
+int ChooseImplicitFactor(const HydroTerm& term) {
+  int last_plain = -1;
+  for (int i = 0; i < term.factor_count; ++i) {
+    const TermFactor& f = term.factors[i];
+    if (f.kind != TermFactor::Kind::kVelocity) continue;
+    if (f.index == term.output) return i;
+    last_plain = i;
+  }
+  for (int i = 0; i < term.factor_count; ++i) {
+    const TermFactor& f = term.factors[i];
+    if (f.kind != TermFactor::Kind::kVelocity) continue;
+    for (int j = 0; j < term.factor_count; ++j) {
+      if (term.factors[j].kind == TermFactor::Kind::kAbsVelocity &&
+          term.factors[j].index == f.index) {
+        return i;
+      }
+    }
+  }
+  return last_plain;
+}
+
+double AbsorbedTranslationalAddedMass(const Matrix6& M_A, AddedMassAbsorption absorption) {
+  const Vector3 d = M_A.diagonal().head<3>();
+  switch (absorption) {
+    case AddedMassAbsorption::kNone:
+      return 0.0;
+    case AddedMassAbsorption::kMinimum:
+      return d.minCoeff();
+    case AddedMassAbsorption::kMean:
+      return d.mean();
+    case AddedMassAbsorption::kMaximum:
+      return d.maxCoeff();
+    case AddedMassAbsorption::kSurge:
+      return d[0];
+    case AddedMassAbsorption::kSway:
+      return d[1];
+    case AddedMassAbsorption::kHeave:
+      return d[2];
+  }
+  return 0.0;
+}
+
+void Copy(const Matrix3& m, double* out) {
+  for (int i = 0; i < 9; ++i) out[i] = m.data()[i];
+}
+void Copy(const Vector3& v, double* out) {
+  for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+
+}  // namespace
+
+void SolveWithPivoting6(const double* A, const double* b, double* x) {
+  Eigen::Map<Vector6> result(x);
+  result = Eigen::Map<const Matrix6>(A).partialPivLu().solve(Eigen::Map<const Vector6>(b));
+}
+
+CompiledModel::CompiledModel(const VehicleModel& model, double density) : model_(model) {
+  ValidateVehicleModel(model_);
+  added_mass_O_ = model_.AddedMassAtOrigin();
+  p_BoO_B_ = model_.p_BoO_B();
+  body_axes_are_sname_ = model_.R_BS == Matrix3::Identity();
+
+  // What Bullet holds, about its origin (the nominal CG): the dry mass plus the absorbed part of
+  // the translational added mass, and the diagonal of the rigid-body plus added inertia in B's
+  // axes. Only contacts see these; free motion is integrated with the full matrix.
+  const Vector3& r_g = model_.mass.center_of_gravity;
+  const Matrix6 added_mass_G = TransportAddedMass(added_mass_O_, -r_g);
+  bullet_mass_ =
+      model_.mass.mass + AbsorbedTranslationalAddedMass(added_mass_G, model_.added_mass.absorption);
+  const Matrix3 I_G_B = model_.R_BS * (model_.mass.inertia + added_mass_G.block<3, 3>(3, 3)) *
+                        model_.R_BS.transpose();
+  bullet_inertia_B_ = I_G_B.diagonal();
+
+  std::vector<std::pair<CompiledTerm, double>> compiled_terms[HydroTerm::kMaxFactors + 1];
+  for (const HydroTerm& term : model_.terms) {
+    CompiledTerm compiled;
+    const int implicit = ChooseImplicitFactor(term);
+    compiled.implicit = implicit >= 0;
+    // Implicit terms sum into H(output, velocity), column-major; explicit ones after H.
+    compiled.sum = std::uint8_t(implicit >= 0 ? 6 * term.factors[implicit].index + term.output
+                                              : kTermSumExplicit + term.output);
+    int count = 0;
+    for (int i = 0; i < term.factor_count; ++i) {
+      if (i == implicit) continue;
+      const TermFactor& f = term.factors[i];
+      const int base = f.kind == TermFactor::Kind::kVelocity      ? kValueVelocity
+                       : f.kind == TermFactor::Kind::kAbsVelocity ? kValueAbsVelocity
+                                                                  : kValueControl;
+      compiled.slots[count++] = std::uint8_t(base + f.index);
+    }
+    for (int i = count; i < HydroTerm::kMaxFactors; ++i) compiled.slots[i] = kValueOne;
+    compiled_terms[count].emplace_back(compiled, term.coefficient);
+  }
+  // Grouped by their number of factors, so each group's loop multiplies exactly that many.
+  for (int count = 0; count <= HydroTerm::kMaxFactors; ++count) {
+    for (const auto& [compiled, coefficient] : compiled_terms[count]) {
+      terms_.push_back(compiled);
+      coefficients_.push_back(coefficient);
+    }
+    terms_end_[count] = int(terms_.size());
+  }
+  scaled_coefficients_.resize(terms_.size());
+
+  // The cross-flow stations with their trapezoid-rule weights and ½ρ folded in.
+  const CrossFlow& cf = model_.cross_flow;
+  std::vector<double> weights(cf.stations.size(), 0.0);
+  for (size_t i = 0; i + 1 < cf.stations.size(); ++i) {
+    const double half = 0.5 * (cf.stations[i + 1].x - cf.stations[i].x);
+    weights[i] += half;
+    weights[i + 1] += half;
+  }
+  for (size_t i = 0; i < cf.stations.size(); ++i) {
+    const CrossFlowStation& st = cf.stations[i];
+    const double k = 0.5 * density * weights[i];
+    stations_.push_back(
+        {st.x, k * cf.drag_coefficient_y * st.height, k * cf.drag_coefficient_z * st.breadth});
+  }
+}
+
+void CompiledModel::FillConstants(const Water& water, double dt, SubstepConstants* c) const {
+  c->body_axes_are_sname = body_axes_are_sname_;
+  Copy(model_.R_BS, c->R_BS);
+  Copy(water.ned().R_WN(), c->R_WN);
+  Copy(water.ned().origin_W(), c->ned_origin_W);
+  Copy(p_BoO_B_, c->p_BoO_B);
+  Copy(water.gravity_W(), c->gravity_W);
+  for (int i = 0; i < 36; ++i) c->M_A[i] = added_mass_O_.data()[i];
+  c->added_mass_coriolis = model_.added_mass.coriolis;
+  SetMassProperties(nullptr, 0, c);
+  c->buoyant_mass = water.density() * model_.hydrostatics.displaced_volume;
+  Copy(model_.hydrostatics.center_of_buoyancy, c->r_b);
+  c->terms = terms_.data();
+  for (int i = 0; i <= HydroTerm::kMaxFactors; ++i) c->terms_end[i] = terms_end_[i];
+  c->stations = stations_.data();
+  c->station_count = int(stations_.size());
+  SetDampingScale(dt, 1.0, c);
+  c->bullet_mass = bullet_mass_;
+  Copy(bullet_inertia_B_, c->bullet_inertia_B);
+}
+
+void CompiledModel::SetMassProperties(const PointMass* payloads, int count,
+                                      SubstepConstants* c) const {
+  // Dry mass plus point payloads about O: M_RB (Fossen 2011 eq. 3.44) with the combined CG and
+  // inertia (parallel-axis theorem for each point mass).
+  const MassProperties& dry = model_.mass;
+  double m = dry.mass;
+  Vector3 first_moment = dry.mass * dry.center_of_gravity;
+  Matrix3 I_o = dry.inertia - dry.mass * Skew(dry.center_of_gravity) * Skew(dry.center_of_gravity);
+  for (int i = 0; i < count; ++i) {
+    const PointMass& p = payloads[i];
+    m += p.mass;
+    first_moment += p.mass * p.position;
+    I_o -= p.mass * Skew(p.position) * Skew(p.position);
+  }
+  const Vector3 r_g = first_moment / m;
+  Matrix6 M;
+  M.block<3, 3>(0, 0) = m * Matrix3::Identity();
+  M.block<3, 3>(0, 3) = -m * Skew(r_g);
+  M.block<3, 3>(3, 0) = m * Skew(r_g);
+  M.block<3, 3>(3, 3) = I_o;
+  M += added_mass_O_;
+  c->mass = m;
+  Copy(r_g, c->r_g);
+  Copy(I_o, c->I_o);
+  for (int i = 0; i < 36; ++i) c->M[i] = M.data()[i];
+}
+
+void CompiledModel::SetDampingScale(double dt, double damping_scale, SubstepConstants* c) const {
+  if (dt != scaled_for_dt_ || damping_scale != scaled_for_damping_scale_) {
+    // Implicit terms go into the matrix as −dt·H, explicit ones into the right side as +dt·τ.
+    for (size_t i = 0; i < terms_.size(); ++i) {
+      const double k = dt * damping_scale * coefficients_[i];
+      scaled_coefficients_[i] = terms_[i].implicit ? -k : k;
+    }
+    scaled_for_dt_ = dt;
+    scaled_for_damping_scale_ = damping_scale;
+  }
+  c->dt = dt;
+  c->scaled_coefficients = scaled_coefficients_.data();
+  c->cross_flow_scale = -dt * damping_scale;
+}
+
+void VelocityShadow::Read(const btRigidBody& body, double* v_W, double* w_W) const {
+  const btVector3& v = body.getLinearVelocity();
+  const btVector3& w = body.getAngularVelocity();
+  if (valid && v == stored_v_W && w == stored_w_W) {
+    for (int i = 0; i < 3; ++i) {
+      v_W[i] = this->v_W[i];
+      w_W[i] = this->w_W[i];
+    }
+  } else {
+    for (int i = 0; i < 3; ++i) {
+      v_W[i] = double(v[i]);
+      w_W[i] = double(w[i]);
+    }
+  }
+}
+
+void VelocityShadow::Remember(const btRigidBody& body, const double* v_W, const double* w_W) {
+  for (int i = 0; i < 3; ++i) {
+    this->v_W[i] = v_W[i];
+    this->w_W[i] = w_W[i];
+  }
+  stored_v_W = body.getLinearVelocity();
+  stored_w_W = body.getAngularVelocity();
+  // With linear or angular factors (a user's 2-D constraint) Bullet scales the impulse; then the
+  // stored velocity is the only truth.
+  valid =
+      body.getLinearFactor() == btVector3(1, 1, 1) && body.getAngularFactor() == btVector3(1, 1, 1);
+}
+
+void ReadBody(const btRigidBody& body, const VelocityShadow& shadow, double* R_WB, double* p_WB,
+              double* v_W, double* w_W) {
+  const btTransform& X_WB = body.getWorldTransform();
+  const btMatrix3x3& R = X_WB.getBasis();
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) R_WB[i + 3 * j] = double(R[i][j]);
+    p_WB[j] = double(X_WB.getOrigin()[j]);
+  }
+  shadow.Read(body, v_W, w_W);
+}
+
+int TakeOverBody(btRigidBody* body, double mass, const Vector3& inertia_B, const char* who) {
+  if (body == nullptr) throw std::invalid_argument(std::string(who) + ": body is null");
+  if (body->isStaticOrKinematicObject() || body->getInvMass() == 0) {
+    throw std::invalid_argument(std::string(who) + ": the body must be dynamic (mass > 0)");
+  }
+  body->setMassProps(btScalar(mass), ToBullet(inertia_B));
+  body->updateInertiaTensor();
+  // Take over gravity (applied with the dry mass), damping, the gyroscopic term and sleeping.
+  const int saved_flags = body->getFlags();
+  body->setFlags((saved_flags | BT_DISABLE_WORLD_GRAVITY) &
+                 ~(BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                   BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY));
+  body->setGravity(btVector3(0, 0, 0));
+  body->setDamping(0, 0);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  return saved_flags;
+}
+
+void ReleaseBody(btRigidBody* body, int saved_flags, const Water& water) {
+  body->setFlags(saved_flags);
+  if (!(saved_flags & BT_DISABLE_WORLD_GRAVITY)) body->setGravity(ToBullet(water.gravity_W()));
+}
+
+}  // namespace avalon::internal

@@ -1,0 +1,99 @@
+// What the hydrodynamics action and the fleet derive once from a VehicleModel, and the way both
+// take over a Bullet body and read its velocity back.
+//
+// Frames as in substep.h: W world, B Bullet body (origin at the nominal CG), S SNAME about O.
+#pragma once
+
+#include <vector>
+
+#include <LinearMath/btVector3.h>
+
+#include "avalon/effector.h"
+#include "avalon/types.h"
+#include "avalon/vehicle_model.h"
+#include "internal/substep.h"
+
+class btRigidBody;
+
+namespace avalon {
+class Water;
+}
+
+namespace avalon::internal {
+
+class CompiledModel {
+ public:
+  /// For water of density ρ [kg/m³] (the cross-flow stations hold ½ρ). Throws
+  /// std::invalid_argument (ValidateVehicleModel) for an invalid model.
+  CompiledModel(const VehicleModel& model, double density);
+
+  const VehicleModel& model() const { return model_; }
+  const Matrix6& added_mass_O() const { return added_mass_O_; }  ///< M_A about O, S
+  const Vector3& p_BoO_B() const { return p_BoO_B_; }            ///< O in B
+  bool body_axes_are_sname() const { return body_axes_are_sname_; }
+  double bullet_mass() const { return bullet_mass_; }  ///< dry mass plus the absorbed added mass
+  const Vector3& bullet_inertia_B() const { return bullet_inertia_B_; }  ///< diagonal, B
+
+  /// Fills *c for a substep of dt from the model and the water, with the dry mass and the fully
+  /// submerged hull; c's pointers point into this object.
+  void FillConstants(const Water& water, double dt, SubstepConstants* c) const;
+  /// Sets c's mass, CG, inertia about O and M = M_RB + M_A from the dry mass plus point payloads
+  /// (positions from O, S).
+  void SetMassProperties(const PointMass* payloads, int count, SubstepConstants* c) const;
+  /// Sets c's coefficients and cross-flow scale for dt and the damping scale s (the wetted
+  /// fraction, or 1), re-scaling the coefficients only when dt or s changed since the last call.
+  void SetDampingScale(double dt, double damping_scale, SubstepConstants* c) const;
+
+  // The terms unscaled, for the diagnostics (SumTerms, AddCrossFlow in substep.h).
+  const CompiledTerm* terms() const { return terms_.data(); }
+  const int* terms_end() const { return terms_end_; }
+  const double* coefficients() const { return coefficients_.data(); }
+  const CompiledStation* stations() const { return stations_.data(); }
+  int station_count() const { return int(stations_.size()); }
+
+ private:
+  VehicleModel model_;
+  Matrix6 added_mass_O_;
+  Vector3 p_BoO_B_;
+  bool body_axes_are_sname_;
+  double bullet_mass_;
+  Vector3 bullet_inertia_B_;
+  std::vector<CompiledTerm> terms_;  ///< those with n factors end at terms_end_[n]
+  int terms_end_[5] = {};
+  std::vector<double> coefficients_;  ///< of terms_
+  mutable std::vector<double> scaled_coefficients_;
+  mutable double scaled_for_dt_ = 0;
+  mutable double scaled_for_damping_scale_ = 0;
+  std::vector<CompiledStation> stations_;
+};
+
+/// The velocity a body was last given, in double, and what Bullet stored of it. When Bullet's
+/// velocity is still exactly what was stored (no contact, no user change), the substep continues
+/// from the double values, so a single-precision Bullet does not round away velocity changes below
+/// its resolution (slow approaches to a terminal or current velocity).
+struct VelocityShadow {
+  double v_W[3] = {};
+  double w_W[3] = {};
+  btVector3 stored_v_W{0, 0, 0};
+  btVector3 stored_w_W{0, 0, 0};
+  bool valid = false;
+
+  /// The body's velocity (of its origin, W): the shadow if Bullet still holds what it stored.
+  void Read(const btRigidBody& body, double* v_W, double* w_W) const;
+  /// After the impulses: remembers v_W, w_W (what the body should now hold) and what it holds.
+  void Remember(const btRigidBody& body, const double* v_W, const double* w_W);
+};
+
+/// Reads a body for a substep: R_WB column-major, the origin's position, and its velocity
+/// through the shadow [m, m/s, rad/s], W.
+void ReadBody(const btRigidBody& body, const VelocityShadow& shadow, double* R_WB, double* p_WB,
+              double* v_W, double* w_W);
+
+/// Takes over a body's dynamics: its mass and diagonal inertia, no Bullet gravity (weight is
+/// applied with the dry mass), no damping, no gyroscopic term, never sleeping. Returns its flags,
+/// for ReleaseBody. Throws std::invalid_argument if the body is null, static or kinematic.
+int TakeOverBody(btRigidBody* body, double mass, const Vector3& inertia_B, const char* who);
+/// Gives the body back its flags and, unless they disabled it, the water's gravity.
+void ReleaseBody(btRigidBody* body, int saved_flags, const Water& water);
+
+}  // namespace avalon::internal
