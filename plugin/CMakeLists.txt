@@ -22,11 +22,27 @@ target_sources(avalon PRIVATE
   src/frames.cc
   src/hull.cc
   src/hydrodynamics_action.cc
+  src/hydrodynamics_fleet.cc
   src/vehicle_file.cc
   src/vehicle_model.cc
   src/water.cc
   src/internal/compiled_model.cc
   src/internal/config_reader.cc)
+
+# The substep's sources compute bit for bit what each other computes (plugin/src/internal/lanes.h):
+# no fused multiply-add contraction, whatever the compiler's default. On x86-64 the fleet's
+# four-lane substep is built a second time for AVX and chosen at run time.
+set_source_files_properties(src/hydrodynamics_action.cc src/hydrodynamics_fleet.cc
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# Pack4 values never cross a translation unit, so GCC's note on their ABI does not apply.
+target_compile_options(avalon PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(avalon PRIVATE src/hydrodynamics_fleet_avx.cc)
+  set_source_files_properties(src/hydrodynamics_fleet_avx.cc
+    PROPERTIES COMPILE_OPTIONS "-mavx;-mno-fma;-ffp-contract=off")
+  set_source_files_properties(src/hydrodynamics_fleet.cc src/hydrodynamics_fleet_avx.cc
+    PROPERTIES COMPILE_DEFINITIONS AVALON_FLEET_AVX)
+endif()
 
 # Subsystems.
 add_subdirectory(src/geometry)

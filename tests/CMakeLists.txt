@@ -42,6 +42,7 @@ if(AVALON_BUILD_TESTS)
     dsrv_convergence_test.cc
     frames_test.cc
     hydrodynamics_action_test.cc
+    hydrodynamics_fleet_test.cc
     physics_validation_test.cc
     readme_example_test.cc
     substep_test.cc
@@ -49,6 +50,7 @@ if(AVALON_BUILD_TESTS)
     water_test.cc)
   # substep_test.cc checks an internal header (plugin/src/internal/).
   target_include_directories(avalon_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
+  target_compile_options(avalon_core_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
   add_subdirectory(geometry)
   add_subdirectory(actuators)
   add_subdirectory(docking)

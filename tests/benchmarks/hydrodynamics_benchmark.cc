@@ -10,6 +10,7 @@
 #include "avalon/added_mass.h"
 #include "avalon/coefficients.h"
 #include "avalon/hydrodynamics_action.h"
+#include "avalon/hydrodynamics_fleet.h"
 #include "avalon/vehicle_file.h"
 #include "avalon/water.h"
 #include "support/models.h"
@@ -70,21 +71,29 @@ BENCHMARK(BM_ActionUpdate_Remus100);
 BENCHMARK(BM_ActionUpdate_StripTheory);
 
 // 1000 REMUS 100 spread over a grid, free swimming (no contacts: Bullet has least to do) or each
-// resting on a seabed plane (one contact manifold each, as in a docking or landing scene).
+// resting on a seabed plane (one contact manifold each, as in a docking or landing scene); with
+// no hydrodynamics, an action per vehicle, or one HydrodynamicsFleet.
+enum class Hydrodynamics { kNone = 0, kActions = 1, kFleet = 2 };
+
 class FleetWorld {
  public:
-  FleetWorld(bool with_hydrodynamics, bool on_seabed)
+  FleetWorld(Hydrodynamics hydrodynamics, bool on_seabed)
       : world_(&dispatcher_, &broadphase_, &solver_, &config_),
         seabed_(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &seabed_shape_)),
         on_seabed_(on_seabed) {
     // Without the action, a free-swimming body cruises without gravity, as a neutrally buoyant
     // vehicle does; on the seabed it rests under gravity, as a heavy vehicle does.
+    const bool with_hydrodynamics = hydrodynamics != Hydrodynamics::kNone;
     const bool gravity = on_seabed || with_hydrodynamics;
     world_.setGravity(btVector3(0, 0, gravity ? btScalar(-9.81) : btScalar(0)));
     water_ = std::make_unique<Water>(WaterSettings{}, Vector3(0, 0, -9.81));
     VehicleModel model = Remus100();
     if (on_seabed) model.mass.mass *= 1.05;  // negatively buoyant: it stays on the seabed
     if (on_seabed) world_.addRigidBody(&seabed_);
+    if (hydrodynamics == Hydrodynamics::kFleet) {
+      fleet_ = std::make_unique<HydrodynamicsFleet>(model, *water_);
+      world_.addAction(fleet_.get());
+    }
     for (int i = 0; i < kVehicles; ++i) {
       btTransform X;
       X.setIdentity();
@@ -98,7 +107,8 @@ class FleetWorld {
       if (!on_seabed) bodies_.back()->setLinearVelocity(btVector3(0.5, 0.1, 0));
       bodies_.back()->setActivationState(DISABLE_DEACTIVATION);
       world_.addRigidBody(bodies_.back().get());
-      if (with_hydrodynamics) {
+      if (hydrodynamics == Hydrodynamics::kFleet) fleet_->Add(bodies_.back().get());
+      if (hydrodynamics == Hydrodynamics::kActions) {
         actions_.push_back(
             std::make_unique<HydrodynamicsAction>(bodies_.back().get(), model, *water_));
         world_.addAction(actions_.back().get());
@@ -107,6 +117,7 @@ class FleetWorld {
   }
   ~FleetWorld() {
     for (auto& a : actions_) world_.removeAction(a.get());
+    if (fleet_) world_.removeAction(fleet_.get());
     for (auto& b : bodies_) world_.removeRigidBody(b.get());
     if (on_seabed_) world_.removeRigidBody(&seabed_);
   }
@@ -114,6 +125,7 @@ class FleetWorld {
   void Step() { world_.stepSimulation(kDt, 1, kDt); }
   void UpdateActions() {
     for (auto& a : actions_) a->updateAction(&world_, kDt);
+    if (fleet_) fleet_->updateAction(&world_, kDt);
   }
 
  private:
@@ -130,30 +142,32 @@ class FleetWorld {
   bool on_seabed_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<std::unique_ptr<HydrodynamicsAction>> actions_;
+  std::unique_ptr<HydrodynamicsFleet> fleet_;
 };
 
-// The world's step with and without the hydrodynamics. Arg 0: hydrodynamics off/on; arg 1:
-// free swimming / on the seabed.
+// The world's step with and without the hydrodynamics. Arg 0: hydrodynamics none (0), an action
+// per vehicle (1), a fleet (2); arg 1: free swimming / on the seabed.
 void BM_WorldStep(benchmark::State& state) {
-  FleetWorld fleet(state.range(0) != 0, state.range(1) != 0);
+  FleetWorld fleet(Hydrodynamics(state.range(0)), state.range(1) != 0);
   for (int i = 0; i < 240; ++i) fleet.Step();  // settle: contacts made, velocities steady
   for (auto _ : state) fleet.Step();
 }
 BENCHMARK(BM_WorldStep)
-    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
     ->ArgNames({"hydrodynamics", "seabed"})
     ->Unit(benchmark::kMicrosecond);
 
-// The hydrodynamics alone in the same world: the 1000 actions' updates of one step, on the settled
-// fleet. Its share of the step is this over BM_WorldStep/hydrodynamics:1 of the same scene.
+// The hydrodynamics alone in the same world: the 1000 actions' updates (arg 0 = 1), or the fleet's
+// update (2), of one step, on the settled fleet. Its share of the step is this over the
+// BM_WorldStep of the same scene and hydrodynamics.
 void BM_WorldHydrodynamicsOnly(benchmark::State& state) {
-  FleetWorld fleet(true, state.range(0) != 0);
+  FleetWorld fleet(Hydrodynamics(state.range(0)), state.range(1) != 0);
   for (int i = 0; i < 240; ++i) fleet.Step();
   for (auto _ : state) fleet.UpdateActions();
 }
 BENCHMARK(BM_WorldHydrodynamicsOnly)
-    ->ArgName("seabed")
-    ->DenseRange(0, 1)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"hydrodynamics", "seabed"})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -12,16 +12,12 @@
 // have internal linkage: each translation unit that includes them (the action, the fleet at
 // baseline, the fleet for AVX) has its own copy compiled for its own instruction set, and the
 // linker can never mix them up (a Pack4 returned in a YMM register by one copy and read from
-// memory by another).
+// memory by another). For the same reason GCC's -Wpsabi note (a Pack4 passed by value has
+// another ABI with AVX than without) does not apply, and the build turns it off.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
-
-// GCC notes that a Pack4 passed or returned by value has a different ABI with and without AVX.
-// That matters only between translation units, and these functions never cross one.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace avalon::internal {
 
@@ -105,5 +101,3 @@ inline Mask4 IsFinite(const Pack4& x) {
 
 }  // namespace
 }  // namespace avalon::internal
-
-#pragma GCC diagnostic pop
