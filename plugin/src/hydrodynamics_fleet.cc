@@ -51,11 +51,14 @@ struct HydrodynamicsFleet::Impl {
     btRigidBody* body = nullptr;
     int saved_flags = 0;
     internal::VelocityShadow shadow;
-    double controls[kControlSlots] = {};
-    double wrench[6] = {};
-    // The last substep's velocity through the water and current (S); the body's before it.
-    Vector6 nu_r = Vector6::Zero();
-    Vector3 current_S = Vector3::Zero();
+  };
+  // What persists between substeps for four vehicles, in lanes: vehicle i is lane i % 4 of group
+  // i / 4. The inputs are set by commands; ν_r and the current are the last substep's.
+  struct Group {
+    Pack4 controls[kControlSlots] = {};
+    Pack4 wrench[6] = {};
+    Pack4 nu_r[6] = {};
+    Pack4 current_S[3] = {};
   };
 
   Vehicle& at(int i) {
@@ -64,6 +67,8 @@ struct HydrodynamicsFleet::Impl {
     }
     return vehicles[size_t(i)];
   }
+  Group& group(int i) { return groups[size_t(i / kLanes)]; }
+  static int lane(int i) { return i % kLanes; }
 
   // Reads vehicle v's body (pose, velocity through the shadow) into a one-lane reading, with the
   // current at its depth: what the action's ReadState does.
@@ -79,6 +84,7 @@ struct HydrodynamicsFleet::Impl {
   internal::SubstepConstants constants;
   internal::FleetKernels kernels;
   std::vector<Vehicle> vehicles;
+  std::vector<Group> groups;
 };
 
 HydrodynamicsFleet::HydrodynamicsFleet(const VehicleModel& model, const Water& water,
@@ -92,29 +98,51 @@ HydrodynamicsFleet::~HydrodynamicsFleet() {
 }
 
 int HydrodynamicsFleet::Add(btRigidBody* body) {
-  for (const Impl::Vehicle& v : impl_->vehicles) {
+  Impl& f = *impl_;
+  for (const Impl::Vehicle& v : f.vehicles) {
     if (v.body == body && body != nullptr) {
       throw std::invalid_argument("HydrodynamicsFleet::Add: the body is already in the fleet");
     }
   }
   Impl::Vehicle v;
-  v.saved_flags = internal::TakeOverBody(body, impl_->compiled.bullet_mass(),
-                                         impl_->compiled.bullet_inertia_B(), "HydrodynamicsFleet");
+  v.saved_flags = internal::TakeOverBody(body, f.compiled.bullet_mass(),
+                                         f.compiled.bullet_inertia_B(), "HydrodynamicsFleet");
   v.body = body;
+  const int index = int(f.vehicles.size());
+  if (index % kLanes == 0) f.groups.emplace_back();
+  f.vehicles.push_back(v);
   // Before the first substep, the state is the body as it was given (the action's RefreshState).
   SubstepLanes<double> l{};
-  impl_->Read(v, water_, &l);
-  v.nu_r = Eigen::Map<const Vector6>(l.nu_r);
-  v.current_S = Vector3(l.current_S[0], l.current_S[1], l.current_S[2]);
-  impl_->vehicles.push_back(v);
-  return int(impl_->vehicles.size()) - 1;
+  f.Read(v, water_, &l);
+  Impl::Group& g = f.group(index);
+  const int lane = Impl::lane(index);
+  for (int i = 0; i < kControlSlots; ++i) g.controls[i][lane] = 0;
+  for (int i = 0; i < 6; ++i) {
+    g.wrench[i][lane] = 0;
+    g.nu_r[i][lane] = l.nu_r[i];
+  }
+  for (int i = 0; i < 3; ++i) g.current_S[i][lane] = l.current_S[i];
+  return index;
 }
 
 void HydrodynamicsFleet::Remove(int vehicle) {
-  Impl::Vehicle& v = impl_->at(vehicle);
+  Impl& f = *impl_;
+  Impl::Vehicle& v = f.at(vehicle);
   internal::ReleaseBody(v.body, v.saved_flags, water_);
-  v = impl_->vehicles.back();
-  impl_->vehicles.pop_back();
+  // The last vehicle moves to the freed index, its lanes with it.
+  const int last = int(f.vehicles.size()) - 1;
+  v = f.vehicles.back();
+  Impl::Group& to = f.group(vehicle);
+  const Impl::Group& from = f.group(last);
+  const int a = Impl::lane(vehicle), b = Impl::lane(last);
+  for (int i = 0; i < kControlSlots; ++i) to.controls[i][a] = from.controls[i][b];
+  for (int i = 0; i < 6; ++i) {
+    to.wrench[i][a] = from.wrench[i][b];
+    to.nu_r[i][a] = from.nu_r[i][b];
+  }
+  for (int i = 0; i < 3; ++i) to.current_S[i][a] = from.current_S[i][b];
+  f.vehicles.pop_back();
+  if (last % kLanes == 0) f.groups.pop_back();
 }
 
 int HydrodynamicsFleet::size() const { return int(impl_->vehicles.size()); }
@@ -123,36 +151,43 @@ const VehicleModel& HydrodynamicsFleet::model() const { return impl_->compiled.m
 const char* HydrodynamicsFleet::instruction_set() const { return impl_->kernels.instruction_set; }
 
 void HydrodynamicsFleet::SetControl(int vehicle, ControlSlot slot, double value) {
-  Impl::Vehicle& v = impl_->at(vehicle);
+  impl_->at(vehicle);
   if (slot >= kControlSlots) throw std::invalid_argument("SetControl: no such control slot");
   if (!std::isfinite(value)) throw std::invalid_argument("SetControl: value must be finite");
-  v.controls[slot] = value;
+  impl_->group(vehicle).controls[slot][Impl::lane(vehicle)] = value;
 }
 
 double HydrodynamicsFleet::control(int vehicle, ControlSlot slot) const {
+  impl_->at(vehicle);
   if (slot >= kControlSlots) throw std::invalid_argument("control: no such control slot");
-  return impl_->at(vehicle).controls[slot];
+  return impl_->group(vehicle).controls[slot][Impl::lane(vehicle)];
 }
 
 void HydrodynamicsFleet::SetWrench(int vehicle, const Wrench& wrench_S) {
-  Impl::Vehicle& v = impl_->at(vehicle);
+  impl_->at(vehicle);
   if (!wrench_S.force.allFinite() || !wrench_S.moment.allFinite()) {
     throw std::invalid_argument("SetWrench: the wrench must be finite");
   }
+  Impl::Group& g = impl_->group(vehicle);
+  const int lane = Impl::lane(vehicle);
   for (int i = 0; i < 3; ++i) {
-    v.wrench[i] = wrench_S.force[i];
-    v.wrench[3 + i] = wrench_S.moment[i];
+    g.wrench[i][lane] = wrench_S.force[i];
+    g.wrench[3 + i][lane] = wrench_S.moment[i];
   }
 }
 
 Wrench HydrodynamicsFleet::wrench(int vehicle) const {
-  const Impl::Vehicle& v = impl_->at(vehicle);
-  return {Vector3(v.wrench[0], v.wrench[1], v.wrench[2]),
-          Vector3(v.wrench[3], v.wrench[4], v.wrench[5])};
+  impl_->at(vehicle);
+  const Impl::Group& g = impl_->group(vehicle);
+  const int lane = Impl::lane(vehicle);
+  return {Vector3(g.wrench[0][lane], g.wrench[1][lane], g.wrench[2][lane]),
+          Vector3(g.wrench[3][lane], g.wrench[4][lane], g.wrench[5][lane])};
 }
 
 VehicleState HydrodynamicsFleet::state(int vehicle) const {
   const Impl::Vehicle& v = impl_->at(vehicle);
+  const Impl::Group& g = impl_->group(vehicle);
+  const int lane = Impl::lane(vehicle);
   SubstepLanes<double> l{};
   impl_->Read(v, water_, &l);
   const VehicleModel& model = impl_->compiled.model();
@@ -163,10 +198,10 @@ VehicleState HydrodynamicsFleet::state(int vehicle) const {
   s.p_WoO_W = Vector3(l.p_WoO_W[0], l.p_WoO_W[1], l.p_WoO_W[2]);
   s.position_ned = Vector3(l.position_ned[0], l.position_ned[1], l.position_ned[2]);
   s.depth = s.position_ned.z();
-  s.current_S = v.current_S;
-  s.nu_r = v.nu_r;
-  s.nu = v.nu_r;
-  s.nu.head<3>() += v.current_S;
+  for (int i = 0; i < 6; ++i) s.nu_r[i] = g.nu_r[i][lane];
+  for (int i = 0; i < 3; ++i) s.current_S[i] = g.current_S[i][lane];
+  s.nu = s.nu_r;
+  s.nu.head<3>() += s.current_S;
   s.mass = model.mass.mass;
   s.center_of_gravity = model.mass.center_of_gravity;
   s.submerged_volume = model.hydrostatics.displaced_volume;
@@ -176,12 +211,10 @@ VehicleState HydrodynamicsFleet::state(int vehicle) const {
 }
 
 double HydrodynamicsFleet::KineticEnergy(int vehicle) const {
-  const Impl::Vehicle& v = impl_->at(vehicle);
+  const VehicleState s = state(vehicle);
   const Matrix6& M_A = impl_->compiled.added_mass_O();
   const Matrix6 M_RB = Eigen::Map<const Matrix6>(impl_->constants.M) - M_A;
-  Vector6 nu = v.nu_r;
-  nu.head<3>() += v.current_S;
-  return 0.5 * nu.dot(M_RB * nu) + 0.5 * v.nu_r.dot(M_A * v.nu_r);
+  return 0.5 * s.nu.dot(M_RB * s.nu) + 0.5 * s.nu_r.dot(M_A * s.nu_r);
 }
 
 void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
@@ -194,21 +227,26 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const int count = int(f.vehicles.size());
   SubstepLanes<Pack4> l;
   for (int first = 0; first < count; first += kLanes) {
-    // Gather four vehicles into the lanes; a last, partial group repeats its last vehicle.
+    Impl::Group& g = f.groups[size_t(first / kLanes)];
+    // Gather four bodies into the lanes; a last, partial group repeats its last vehicle.
     const int used = count - first < kLanes ? count - first : kLanes;
     for (int lane = 0; lane < kLanes; ++lane) {
       const Impl::Vehicle& v = f.vehicles[size_t(first + (lane < used ? lane : used - 1))];
-      double R_WB[9], p_WB[3], v_W[3], w_W[3];
-      internal::ReadBody(*v.body, v.shadow, R_WB, p_WB, v_W, w_W);
-      for (int i = 0; i < 9; ++i) l.R_WB[i][lane] = R_WB[i];
+      const btTransform& X_WB = v.body->getWorldTransform();
+      const btMatrix3x3& R = X_WB.getBasis();
+      for (int j = 0; j < 3; ++j) {
+        for (int i = 0; i < 3; ++i) l.R_WB[i + 3 * j][lane] = double(R[i][j]);
+        l.p_WB[j][lane] = double(X_WB.getOrigin()[j]);
+      }
+      double v_W[3], w_W[3];
+      v.shadow.Read(*v.body, v_W, w_W);
       for (int i = 0; i < 3; ++i) {
-        l.p_WB[i][lane] = p_WB[i];
         l.v_W[i][lane] = v_W[i];
         l.w_W[i][lane] = w_W[i];
       }
-      for (int i = 0; i < kControlSlots; ++i) l.controls[i][lane] = v.controls[i];
-      for (int i = 0; i < 6; ++i) l.tau[i][lane] = v.wrench[i];
     }
+    for (int i = 0; i < kControlSlots; ++i) l.controls[i] = g.controls[i];
+    for (int i = 0; i < 6; ++i) l.tau[i] = g.wrench[i];
     f.kernels.read_kinematics(c, &l);
     // The current at each vehicle's depth.
     for (int lane = 0; lane < kLanes; ++lane) {
@@ -216,14 +254,13 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
       for (int i = 0; i < 3; ++i) l.current_W[i][lane] = current_W[i];
     }
     f.kernels.step(c, &l);
-    // Scatter: impulses to the bodies whose step was finite (as the action, leave the others).
+    // Scatter: impulses to the bodies whose step was finite (as the action, leave the others and
+    // keep the velocity they were read with).
+    for (int i = 0; i < 3; ++i) g.current_S[i] = l.current_S[i];
+    for (int i = 0; i < 6; ++i) g.nu_r[i] = internal::Select(l.ok, l.nu_r_next[i], l.nu_r[i]);
     for (int lane = 0; lane < used; ++lane) {
+      if (l.ok[lane] == 0) continue;
       Impl::Vehicle& v = f.vehicles[size_t(first + lane)];
-      for (int i = 0; i < 3; ++i) v.current_S[i] = l.current_S[i][lane];
-      if (l.ok[lane] == 0) {
-        for (int i = 0; i < 6; ++i) v.nu_r[i] = l.nu_r[i][lane];
-        continue;
-      }
       v.body->applyCentralImpulse(btVector3(btScalar(l.impulse_W[0][lane]),
                                             btScalar(l.impulse_W[1][lane]),
                                             btScalar(l.impulse_W[2][lane])));
@@ -233,7 +270,6 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
       const double v_next[3] = {l.v_next_W[0][lane], l.v_next_W[1][lane], l.v_next_W[2][lane]};
       const double w_next[3] = {l.w_next_W[0][lane], l.w_next_W[1][lane], l.w_next_W[2][lane]};
       v.shadow.Remember(*v.body, v_next, w_next);
-      for (int i = 0; i < 6; ++i) v.nu_r[i] = l.nu_r_next[i][lane];
     }
   }
 }

@@ -1,5 +1,6 @@
 #include "internal/compiled_model.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -110,11 +111,24 @@ CompiledModel::CompiledModel(const VehicleModel& model, double density) : model_
     for (int i = count; i < HydroTerm::kMaxFactors; ++i) compiled.slots[i] = kValueOne;
     compiled_terms[count].emplace_back(compiled, term.coefficient);
   }
-  // Grouped by their number of factors, so each group's loop multiplies exactly that many.
+  // Grouped by their number of factors, so each group's loop multiplies exactly that many. Within
+  // a group, terms that add into the same sum are spread apart (one of each sum in turn): back to
+  // back, each would wait for the previous one's store.
   for (int count = 0; count <= HydroTerm::kMaxFactors; ++count) {
-    for (const auto& [compiled, coefficient] : compiled_terms[count]) {
-      terms_.push_back(compiled);
-      coefficients_.push_back(coefficient);
+    std::vector<std::pair<CompiledTerm, double>>& group = compiled_terms[count];
+    std::stable_sort(group.begin(), group.end(),
+                     [](const auto& a, const auto& b) { return a.first.sum < b.first.sum; });
+    std::vector<bool> taken(group.size(), false);
+    for (size_t placed = 0; placed < group.size();) {
+      int last_sum = -1;
+      for (size_t i = 0; i < group.size(); ++i) {
+        if (taken[i] || group[i].first.sum == last_sum) continue;
+        taken[i] = true;
+        last_sum = group[i].first.sum;
+        terms_.push_back(group[i].first);
+        coefficients_.push_back(group[i].second);
+        ++placed;
+      }
     }
     terms_end_[count] = int(terms_.size());
   }
@@ -197,46 +211,6 @@ void CompiledModel::SetDampingScale(double dt, double damping_scale, SubstepCons
   c->dt = dt;
   c->scaled_coefficients = scaled_coefficients_.data();
   c->cross_flow_scale = -dt * damping_scale;
-}
-
-void VelocityShadow::Read(const btRigidBody& body, double* v_W, double* w_W) const {
-  const btVector3& v = body.getLinearVelocity();
-  const btVector3& w = body.getAngularVelocity();
-  if (valid && v == stored_v_W && w == stored_w_W) {
-    for (int i = 0; i < 3; ++i) {
-      v_W[i] = this->v_W[i];
-      w_W[i] = this->w_W[i];
-    }
-  } else {
-    for (int i = 0; i < 3; ++i) {
-      v_W[i] = double(v[i]);
-      w_W[i] = double(w[i]);
-    }
-  }
-}
-
-void VelocityShadow::Remember(const btRigidBody& body, const double* v_W, const double* w_W) {
-  for (int i = 0; i < 3; ++i) {
-    this->v_W[i] = v_W[i];
-    this->w_W[i] = w_W[i];
-  }
-  stored_v_W = body.getLinearVelocity();
-  stored_w_W = body.getAngularVelocity();
-  // With linear or angular factors (a user's 2-D constraint) Bullet scales the impulse; then the
-  // stored velocity is the only truth.
-  valid =
-      body.getLinearFactor() == btVector3(1, 1, 1) && body.getAngularFactor() == btVector3(1, 1, 1);
-}
-
-void ReadBody(const btRigidBody& body, const VelocityShadow& shadow, double* R_WB, double* p_WB,
-              double* v_W, double* w_W) {
-  const btTransform& X_WB = body.getWorldTransform();
-  const btMatrix3x3& R = X_WB.getBasis();
-  for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 3; ++i) R_WB[i + 3 * j] = double(R[i][j]);
-    p_WB[j] = double(X_WB.getOrigin()[j]);
-  }
-  shadow.Read(body, v_W, w_W);
 }
 
 int TakeOverBody(btRigidBody* body, double mass, const Vector3& inertia_B, const char* who) {

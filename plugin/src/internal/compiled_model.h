@@ -4,16 +4,16 @@
 // Frames as in substep.h: W world, B Bullet body (origin at the nominal CG), S SNAME about O.
 #pragma once
 
+#include <cstring>
 #include <vector>
 
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <LinearMath/btVector3.h>
 
 #include "avalon/effector.h"
 #include "avalon/types.h"
 #include "avalon/vehicle_model.h"
 #include "internal/substep.h"
-
-class btRigidBody;
 
 namespace avalon {
 class Water;
@@ -95,5 +95,53 @@ void ReadBody(const btRigidBody& body, const VelocityShadow& shadow, double* R_W
 int TakeOverBody(btRigidBody* body, double mass, const Vector3& inertia_B, const char* who);
 /// Gives the body back its flags and, unless they disabled it, the water's gravity.
 void ReleaseBody(btRigidBody* body, int saved_flags, const Water& water);
+
+// Inline: they run per vehicle per substep.
+
+/// x, y and z of a and b are the same bits (Bullet's == also compares the unused w).
+inline bool SameBits(const btVector3& a, const btVector3& b) {
+  return std::memcmp(a.m_floats, b.m_floats, 3 * sizeof(btScalar)) == 0;
+}
+
+inline void VelocityShadow::Read(const btRigidBody& body, double* v_W, double* w_W) const {
+  const btVector3& v = body.getLinearVelocity();
+  const btVector3& w = body.getAngularVelocity();
+  if (valid && SameBits(v, stored_v_W) && SameBits(w, stored_w_W)) {
+    for (int i = 0; i < 3; ++i) {
+      v_W[i] = this->v_W[i];
+      w_W[i] = this->w_W[i];
+    }
+  } else {
+    for (int i = 0; i < 3; ++i) {
+      v_W[i] = double(v[i]);
+      w_W[i] = double(w[i]);
+    }
+  }
+}
+
+inline void VelocityShadow::Remember(const btRigidBody& body, const double* v_W,
+                                     const double* w_W) {
+  for (int i = 0; i < 3; ++i) {
+    this->v_W[i] = v_W[i];
+    this->w_W[i] = w_W[i];
+  }
+  stored_v_W = body.getLinearVelocity();
+  stored_w_W = body.getAngularVelocity();
+  // With linear or angular factors (a user's 2-D constraint) Bullet scales the impulse; then the
+  // stored velocity is the only truth.
+  const btVector3 one(1, 1, 1);
+  valid = SameBits(body.getLinearFactor(), one) && SameBits(body.getAngularFactor(), one);
+}
+
+inline void ReadBody(const btRigidBody& body, const VelocityShadow& shadow, double* R_WB,
+                     double* p_WB, double* v_W, double* w_W) {
+  const btTransform& X_WB = body.getWorldTransform();
+  const btMatrix3x3& R = X_WB.getBasis();
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) R_WB[i + 3 * j] = double(R[i][j]);
+    p_WB[j] = double(X_WB.getOrigin()[j]);
+  }
+  shadow.Read(body, v_W, w_W);
+}
 
 }  // namespace avalon::internal

@@ -288,38 +288,34 @@ typename LaneInfo<T>::Mask SolveWithoutPivoting6(T* A, const T* b, T* x) {
   return ok;
 }
 
-/// exp(dt S(ω)) x, by Rodrigues' formula with half-angle factors (accurate at small angles):
-/// x + (sin θ/θ) a×x + ((1 − cos θ)/θ²) a×(a×x), a = ω dt, θ = |a|.
+/// exp(dt S(ω)) x, by Rodrigues' formula x + (sin θ/θ) a×x + ((1 − cos θ)/θ²) a×(a×x) with
+/// a = ω dt, θ = |a|, in half-angle form: with h = θ/2, s = sin h / h and c = cos h the two factors
+/// are s·c and s²/2, free of the division by θ that loses accuracy at small angles.
 template <class T>
 void RotateByAngularVelocity(const T* w, double dt, const T* x, T* y) {
   const T a[3] = {dt * w[0], dt * w[1], dt * w[2]};
-  const T angle_squared = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
-  const auto turning = Greater(angle_squared, Splat<T>(0.0));
-  if (!Any(turning)) {
-    for (int i = 0; i < 3; ++i) y[i] = x[i];
-    return;
-  }
-  const T angle = Select(turning, Sqrt(angle_squared), Splat<T>(1.0));
-  // Per substep the angle is small: below 0.1 rad the Taylor series to x⁷ and x⁸ are exact to
-  // rounding (the next terms are below 1e-17 relative) and skip the libm calls.
-  const T half = 0.5 * angle;
-  const T h2 = half * half;
-  T sin_half = half * (1 - h2 / 6 * (1 - h2 / 20 * (1 - h2 / 42)));
-  T cos_half = 1 - h2 / 2 * (1 - h2 / 12 * (1 - h2 / 30 * (1 - h2 / 56)));
-  const auto small = Less(half, Splat<T>(0.05));
+  const T h2 = 0.25 * (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);  // h²
+  // Per substep the angle is small: below h = 0.05 the Taylor series to h⁶ and h⁸ are exact to
+  // rounding (the next terms are below 1e-17 relative) and need neither libm nor a division.
+  constexpr double k1_6 = 1.0 / 6, k1_20 = 1.0 / 20, k1_42 = 1.0 / 42;
+  constexpr double k1_12 = 1.0 / 12, k1_30 = 1.0 / 30, k1_56 = 1.0 / 56;
+  T s = 1 - h2 * k1_6 * (1 - h2 * k1_20 * (1 - h2 * k1_42));
+  T c = 1 - h2 * 0.5 * (1 - h2 * k1_12 * (1 - h2 * k1_30 * (1 - h2 * k1_56)));
+  const auto small = Less(h2, Splat<T>(0.05 * 0.05));
   if (!All(small)) {
     for (int i = 0; i < LaneInfo<T>::kWidth; ++i) {
       if (GetLane(small, i)) continue;
-      SetLane(&sin_half, i, std::sin(GetLane(half, i)));
-      SetLane(&cos_half, i, std::cos(GetLane(half, i)));
+      const double h = std::sqrt(GetLane(h2, i));
+      SetLane(&s, i, std::sin(h) / h);
+      SetLane(&c, i, std::cos(h));
     }
   }
-  const T k1 = 2 * sin_half * cos_half / angle;            // sin θ / θ
-  const T k2 = 2 * sin_half * sin_half / (angle * angle);  // (1 − cos θ) / θ²
+  const T k1 = s * c;          // sin θ / θ
+  const T k2 = 0.5 * (s * s);  // (1 − cos θ) / θ²
   T a_x[3], a_a_x[3];
   Cross(a, x, a_x);
   Cross(a, a_x, a_a_x);
-  for (int i = 0; i < 3; ++i) y[i] = Select(turning, x[i] + k1 * a_x[i] + k2 * a_a_x[i], x[i]);
+  for (int i = 0; i < 3; ++i) y[i] = x[i] + k1 * a_x[i] + k2 * a_a_x[i];
 }
 
 /// R_WS, O's position in W and NED, and ν (over ground, S) from the body's pose and velocity.
@@ -352,16 +348,15 @@ void RelativeVelocity(SubstepLanes<T>* l) {
   for (int i = 3; i < 6; ++i) l->nu_r[i] = l->nu[i];
 }
 
-/// The substep's dynamics: ν_r⁺ from the linearly implicit step
-///   (M + dt (C(ν_r) − H(ν_r))) ν_r⁺ = M ν_r + dt (g + τ) + dt τ_explicit,
-/// then the velocity Bullet must hold for it and the impulses that give it.
+/// The linear system of the substep's step (Step): work = [M + dt (C(ν_r) − H(ν_r)) column-major,
+/// dt × the explicit terms], rhs = M ν_r + dt (g + τ) + dt τ_explicit.
 template <class T>
-void Step(const SubstepConstants& c, SubstepLanes<T>* l) {
+void AssembleStep(const SubstepConstants& c, const SubstepLanes<T>& l, T* work, T* rhs) {
   const double dt = c.dt;
   // Hydrostatics (Zehner 1993 Eq 10-11): weight at the CG, buoyancy at the centre of the submerged
   // volume; plus the effectors' wrench.
   T g_S[3];
-  MultiplyTransposed3(l->R_WS, c.gravity_W, g_S);
+  MultiplyTransposed3(l.R_WS, c.gravity_W, g_S);
   T weight[3], buoyancy[3], weight_moment[3], buoyancy_moment[3], tau[6];
   for (int i = 0; i < 3; ++i) {
     weight[i] = c.mass * g_S[i];
@@ -370,16 +365,15 @@ void Step(const SubstepConstants& c, SubstepLanes<T>* l) {
   Cross(c.r_g, weight, weight_moment);
   Cross(c.r_b, buoyancy, buoyancy_moment);
   for (int i = 0; i < 3; ++i) {
-    tau[i] = weight[i] + buoyancy[i] + l->tau[i];
-    tau[3 + i] = weight_moment[i] + buoyancy_moment[i] + l->tau[3 + i];
+    tau[i] = weight[i] + buoyancy[i] + l.tau[i];
+    tau[3 + i] = weight_moment[i] + buoyancy_moment[i] + l.tau[3 + i];
   }
 
-  // work = [M − dt H(ν_r) (column-major), dt × explicit terms]: the terms sum straight into it.
-  const T* nu_r = l->nu_r;
-  T work[kTermSumCount];
+  // The terms sum straight into work: M − dt H(ν_r), and dt × the explicit terms.
+  const T* nu_r = l.nu_r;
   for (int i = 0; i < 36; ++i) work[i] = Splat<T>(c.M[i]);
   for (int i = kTermSumExplicit; i < kTermSumCount; ++i) work[i] = Splat<T>(0.0);
-  SumTerms(c.terms, c.terms_end, c.scaled_coefficients, nu_r, l->controls, work);
+  SumTerms(c.terms, c.terms_end, c.scaled_coefficients, nu_r, l.controls, work);
   AddCrossFlow(c.stations, c.station_count, c.cross_flow_scale, nu_r, work);
 
   // With C skew-symmetric, ν⁺ᵀ C ν⁺ = 0, so the Coriolis terms cannot add energy; with H a drag
@@ -387,17 +381,26 @@ void Step(const SubstepConstants& c, SubstepLanes<T>* l) {
   // relative-velocity form, valid for an irrotational current, Fossen 2011 §10.3) and C_A.
   AddRigidBodyCoriolis(dt, c.mass, c.r_g, c.I_o, nu_r + 3, work);
   if (c.added_mass_coriolis) AddAddedMassCoriolis(dt, c.M_A, nu_r, work);
-  T rhs[6];
   for (int i = 0; i < 6; ++i) {
     T M_nu = c.M[i] * nu_r[0];
     for (int j = 1; j < 6; ++j) M_nu += c.M[i + 6 * j] * nu_r[j];
     rhs[i] = M_nu + dt * tau[i] + work[kTermSumExplicit + i];
   }
-  T lhs[36];
-  for (int i = 0; i < 36; ++i) lhs[i] = work[i];
-  l->ok = SolveWithoutPivoting6(lhs, rhs, l->nu_r_next);
+}
+
+/// The substep's dynamics: ν_r⁺ from the linearly implicit step
+///   (M + dt (C(ν_r) − H(ν_r))) ν_r⁺ = M ν_r + dt (g + τ) + dt τ_explicit,
+/// then the velocity Bullet must hold for it and the impulses that give it.
+template <class T>
+void Step(const SubstepConstants& c, SubstepLanes<T>* l) {
+  const double dt = c.dt;
+  T work[kTermSumCount], rhs[6];
+  AssembleStep(c, *l, work, rhs);
+  l->ok = SolveWithoutPivoting6(work, rhs, l->nu_r_next);
   if (!All(l->ok)) {
-    // Lanes outside the class the elimination is for: solve them with partial pivoting.
+    // Lanes outside the class the elimination is for (it consumed work): assemble again and solve
+    // them with partial pivoting.
+    AssembleStep(c, *l, work, rhs);
     for (int lane = 0; lane < LaneInfo<T>::kWidth; ++lane) {
       if (GetLane(l->ok, lane)) continue;
       double A[36], b[6], x[6];
