@@ -187,6 +187,42 @@ INSTANTIATE_TEST_SUITE_P(
                                                                                    : "_Baseline");
     });
 
+TEST(HydrodynamicsFleet, SinkingSpheresReachTheAnalyticTerminalVelocities) {
+  // v_t = √(2 (W − B) / (ρ C_d A)) down, whatever the start; √(2 (W − B + F) / (ρ C_d A)) with a
+  // force F held down on one of them.
+  const double R = 0.5, cd = 0.47, F = 500.0;
+  const VehicleModel model = testing::SphereModel(R, 1.2, cd);
+  TestWorld world;
+  HydrodynamicsFleet fleet(model, world.water());
+  btSphereShape shape{btScalar(R)};
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  for (int i = 0; i < 3; ++i) {
+    btRigidBody::btRigidBodyConstructionInfo info(btScalar(model.mass.mass), nullptr, &shape);
+    // Level, heading north: S is NED (the test world is z up, y north).
+    info.m_startWorldTransform.setBasis(ToBullet(testing::WorldFromNed({})));
+    info.m_startWorldTransform.setOrigin(btVector3(btScalar(5 * i), 0, -50));  // 50 m deep
+    bodies.push_back(std::make_unique<btRigidBody>(info));
+    world.world().addRigidBody(bodies.back().get());
+    fleet.Add(bodies.back().get());
+  }
+  bodies[1]->setLinearVelocity(btVector3(0, 0, 2));  // launched upward
+  fleet.SetWrench(2, {Vector3(0, 0, F), Vector3::Zero()});
+  world.world().addAction(&fleet);
+  world.Run(60.0);
+  world.world().removeAction(&fleet);
+  const double area = testing::kPi * R * R;
+  const double w_minus_b = (model.mass.mass - testing::kRho * model.hydrostatics.displaced_volume) *
+                           world.water().gravity_magnitude();
+  for (int i = 0; i < 3; ++i) {
+    const double v_t =
+        std::sqrt(2 * (w_minus_b + (i == 2 ? F : 0.0)) / (testing::kRho * cd * area));
+    const VehicleState s = fleet.state(i);
+    EXPECT_NEAR(s.nu[kHeave], v_t, 0.01 * v_t) << "sphere " << i;
+    EXPECT_NEAR(s.nu[kSurge], 0.0, 1e-6) << "sphere " << i;
+  }
+  for (auto& b : bodies) world.world().removeRigidBody(b.get());
+}
+
 TEST(HydrodynamicsFleet, TakesOverAndGivesBackItsBodies) {
   TestWorld world;
   btSphereShape shape(0.5);
