@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <LinearMath/btIDebugDraw.h>
 #include <gtest/gtest.h>
 
 #include "avalon/effector.h"
@@ -279,6 +280,54 @@ TEST(HydrodynamicsFleet, RejectsBadCommands) {
     EXPECT_EQ(fleet.wrench(0).force, Vector3::Zero());
   }
   world.world().removeRigidBody(&a);
+}
+
+// Records the spheres a debugDraw draws.
+class SphereRecorder : public btIDebugDraw {
+ public:
+  void drawSphere(const btVector3& p, btScalar, const btVector3& color) override {
+    centers.push_back(p);
+    colors.push_back(color);
+  }
+  void drawLine(const btVector3&, const btVector3&, const btVector3&) override {}
+  void drawContactPoint(const btVector3&, const btVector3&, btScalar, int,
+                        const btVector3&) override {}
+  void reportErrorWarning(const char*) override {}
+  void draw3dText(const btVector3&, const char*) override {}
+  void setDebugMode(int) override {}
+  int getDebugMode() const override { return DBG_DrawWireframe; }
+  std::vector<btVector3> centers, colors;
+};
+
+TEST(HydrodynamicsFleet, DebugDrawShowsEachCentreOfGravityAndBuoyancy) {
+  TestWorld world;
+  const VehicleModel model = Asset("remus100");
+  btSphereShape shape(0.1);
+  btRigidBody a(btRigidBody::btRigidBodyConstructionInfo(30, nullptr, &shape));
+  btRigidBody b(btRigidBody::btRigidBodyConstructionInfo(30, nullptr, &shape));
+  b.getWorldTransform().setOrigin(btVector3(5, 0, -3));
+  world.world().addRigidBody(&a);
+  world.world().addRigidBody(&b);
+  {
+    HydrodynamicsFleet fleet(model, world.water());
+    fleet.Add(&a);
+    fleet.Add(&b);
+    SphereRecorder recorder;
+    fleet.debugDraw(&recorder);
+    fleet.debugDraw(nullptr);  // allowed, draws nothing
+    ASSERT_EQ(recorder.centers.size(), 4u);
+    // The body origin is the nominal CG (frames.h); the CB sits at r_OB − r_OG from it.
+    const Vector3 cg_to_cb = model.hydrostatics.center_of_buoyancy - model.mass.center_of_gravity;
+    for (int i = 0; i < 2; ++i) {
+      const btRigidBody& body = i == 0 ? a : b;
+      const Vector3 origin = ToEigen(body.getWorldTransform().getOrigin());
+      const Matrix3 R_WS = fleet.state(i).R_WS;
+      EXPECT_LT((ToEigen(recorder.centers[2 * i]) - origin).norm(), 1e-5);
+      EXPECT_LT((ToEigen(recorder.centers[2 * i + 1]) - (origin + R_WS * cg_to_cb)).norm(), 1e-5);
+    }
+  }
+  world.world().removeRigidBody(&a);
+  world.world().removeRigidBody(&b);
 }
 
 TEST(HydrodynamicsFleet, NamesTheInstructionSetItRuns) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <LinearMath/btIDebugDraw.h>
 
 #include "avalon/frames.h"
 #include "avalon/water.h"
@@ -215,6 +216,19 @@ double HydrodynamicsFleet::KineticEnergy(int vehicle) const {
   const Matrix6& M_A = impl_->compiled.added_mass_O();
   const Matrix6 M_RB = Eigen::Map<const Matrix6>(impl_->constants.M) - M_A;
   return 0.5 * s.nu.dot(M_RB * s.nu) + 0.5 * s.nu_r.dot(M_A * s.nu_r);
+}
+
+void HydrodynamicsFleet::debugDraw(btIDebugDraw* drawer) {
+  if (drawer == nullptr) return;
+  const VehicleModel& model = impl_->compiled.model();
+  const double radius = 0.1 * std::cbrt(model.hydrostatics.displaced_volume);
+  for (int i = 0; i < size(); ++i) {
+    const VehicleState s = state(i);
+    drawer->drawSphere(ToBullet(s.PointWorld(s.center_of_gravity)), btScalar(radius),
+                       btVector3(1, 0.2f, 0.2f));
+    drawer->drawSphere(ToBullet(s.PointWorld(s.center_of_buoyancy)), btScalar(radius),
+                       btVector3(0.2f, 0.4f, 1));
+  }
 }
 
 void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {

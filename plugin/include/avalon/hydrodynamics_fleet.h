@@ -13,7 +13,8 @@
 //
 // What a fleet leaves out, and an action has: effectors (actuators, ballast, payloads, the skirt),
 // hulls that break the surface (every vehicle is always submerged, the model's ∇ and CB), the
-// per-term diagnostics (wrenches()) and debug drawing. Instead each vehicle takes the model's
+// per-term diagnostics (wrenches()) and the force arrows of debugDraw (it draws each CG and CB).
+// Instead each vehicle takes the model's
 // control inputs (δr, δs, δb) and a wrench held until changed: a propeller's thrust, a
 // controller's output. A vehicle that needs more gets an action of its own in the same world.
 //
@@ -84,7 +85,8 @@ class HydrodynamicsFleet : public btActionInterface {
 
   // btActionInterface
   void updateAction(btCollisionWorld* world, btScalar dt) override;
-  void debugDraw(btIDebugDraw*) override {}
+  /// Draws each vehicle's CG (red) and CB (blue), as HydrodynamicsAction::debugDraw does.
+  void debugDraw(btIDebugDraw* drawer) override;
 
  private:
   struct Impl;  // hydrodynamics_fleet.cc
