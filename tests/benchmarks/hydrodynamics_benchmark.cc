@@ -72,8 +72,9 @@ BENCHMARK(BM_ActionUpdate_StripTheory);
 
 // 1000 REMUS 100 spread over a grid, free swimming (no contacts: Bullet has least to do) or each
 // resting on a seabed plane (one contact manifold each, as in a docking or landing scene); with
-// no hydrodynamics, an action per vehicle, or one HydrodynamicsFleet.
-enum class Hydrodynamics { kNone = 0, kActions = 1, kFleet = 2 };
+// no hydrodynamics, an action per vehicle, or one HydrodynamicsFleet (on the best instruction set,
+// or at the baseline: SSE2 on x86-64).
+enum class Hydrodynamics { kNone = 0, kActions = 1, kFleet = 2, kFleetBaseline = 3 };
 
 class FleetWorld {
  public:
@@ -90,8 +91,11 @@ class FleetWorld {
     VehicleModel model = Remus100();
     if (on_seabed) model.mass.mass *= 1.05;  // negatively buoyant: it stays on the seabed
     if (on_seabed) world_.addRigidBody(&seabed_);
-    if (hydrodynamics == Hydrodynamics::kFleet) {
-      fleet_ = std::make_unique<HydrodynamicsFleet>(model, *water_);
+    if (hydrodynamics == Hydrodynamics::kFleet || hydrodynamics == Hydrodynamics::kFleetBaseline) {
+      fleet_ = std::make_unique<HydrodynamicsFleet>(
+          model, *water_,
+          hydrodynamics == Hydrodynamics::kFleet ? HydrodynamicsFleet::InstructionSet::kBest
+                                                 : HydrodynamicsFleet::InstructionSet::kBaseline);
       world_.addAction(fleet_.get());
     }
     for (int i = 0; i < kVehicles; ++i) {
@@ -107,7 +111,7 @@ class FleetWorld {
       if (!on_seabed) bodies_.back()->setLinearVelocity(btVector3(0.5, 0.1, 0));
       bodies_.back()->setActivationState(DISABLE_DEACTIVATION);
       world_.addRigidBody(bodies_.back().get());
-      if (hydrodynamics == Hydrodynamics::kFleet) fleet_->Add(bodies_.back().get());
+      if (fleet_) fleet_->Add(bodies_.back().get());
       if (hydrodynamics == Hydrodynamics::kActions) {
         actions_.push_back(
             std::make_unique<HydrodynamicsAction>(bodies_.back().get(), model, *water_));
@@ -146,27 +150,28 @@ class FleetWorld {
 };
 
 // The world's step with and without the hydrodynamics. Arg 0: hydrodynamics none (0), an action
-// per vehicle (1), a fleet (2); arg 1: free swimming / on the seabed.
+// per vehicle (1), a fleet (2), a fleet at the baseline instruction set (3); arg 1: free swimming /
+// on the seabed.
 void BM_WorldStep(benchmark::State& state) {
   FleetWorld fleet(Hydrodynamics(state.range(0)), state.range(1) != 0);
   for (int i = 0; i < 240; ++i) fleet.Step();  // settle: contacts made, velocities steady
   for (auto _ : state) fleet.Step();
 }
 BENCHMARK(BM_WorldStep)
-    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
     ->ArgNames({"hydrodynamics", "seabed"})
     ->Unit(benchmark::kMicrosecond);
 
 // The hydrodynamics alone in the same world: the 1000 actions' updates (arg 0 = 1), or the fleet's
-// update (2), of one step, on the settled fleet. Its share of the step is this over the
-// BM_WorldStep of the same scene and hydrodynamics.
+// update (2; 3 at the baseline instruction set), of one step, on the settled fleet. Its share of
+// the step is this over the BM_WorldStep of the same scene and hydrodynamics.
 void BM_WorldHydrodynamicsOnly(benchmark::State& state) {
   FleetWorld fleet(Hydrodynamics(state.range(0)), state.range(1) != 0);
   for (int i = 0; i < 240; ++i) fleet.Step();
   for (auto _ : state) fleet.UpdateActions();
 }
 BENCHMARK(BM_WorldHydrodynamicsOnly)
-    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgsProduct({{1, 2, 3}, {0, 1}})
     ->ArgNames({"hydrodynamics", "seabed"})
     ->Unit(benchmark::kMicrosecond);
 

@@ -8,8 +8,8 @@
 // Every vehicle of a fleet moves exactly as it would under its own HydrodynamicsAction with the
 // same model and water, bit for bit: the fleet runs the action's substep (equations and frames in
 // hydrodynamics_action.h), four vehicles at a time in the lanes of one vector register
-// (docs/integration.md, "Fleets"). It is for swarms, schools and traffic: a thousand vehicles cost
-// about a third of what a thousand actions do.
+// (docs/integration.md, "Fleets"). It is for swarms, schools and traffic: on an AVX processor a
+// thousand vehicles cost under a third of what a thousand actions do.
 //
 // What a fleet leaves out, and an action has: effectors (actuators, ballast, payloads, the skirt),
 // hulls that break the surface (every vehicle is always submerged, the model's ∇ and CB), the

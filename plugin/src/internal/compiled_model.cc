@@ -12,6 +12,11 @@
 #include "avalon/water.h"
 
 namespace avalon::internal {
+
+static_assert(kSubstepControls == kControlSlots, "the substep's control lanes are ControlSlot's");
+static_assert(kValueOne == kValueControl + kControlSlots, "value slots: ν_r, |ν_r|, controls, 1");
+static_assert(HydroTerm::kMaxFactors == 4, "CompiledTerm holds four factor slots");
+
 namespace {
 
 // Picks which factor of a term is taken at the end of the substep (implicit) when the term is

@@ -21,7 +21,7 @@
 namespace avalon::internal {
 
 /// A coefficient term compiled for the substep: its coefficient times up to four factors (slots
-/// into SubstepValues; unused slots hold kValueOne), summed into the implicit matrix H(output, v)
+/// into the values of ValueSlot; unused slots hold kValueOne), summed into the implicit matrix H(output, v)
 /// when velocity v is kept for the end of the substep, else into the explicit terms.
 struct CompiledTerm {
   bool implicit = false;
@@ -36,7 +36,7 @@ enum ValueSlot : std::uint8_t {
   kValueOne = 15,
   kValueCount
 };
-constexpr int kSubstepControls = 3;
+constexpr int kSubstepControls = 3;  ///< ControlSlot's kControlSlots (compiled_model.cc checks)
 constexpr int kTermSumExplicit = 36;
 constexpr int kTermSumCount = 42;
 
