@@ -21,8 +21,8 @@
 namespace avalon::internal {
 
 /// A coefficient term compiled for the substep: its coefficient times up to four factors (slots
-/// into the values of ValueSlot; unused slots hold kValueOne), summed into the implicit matrix H(output, v)
-/// when velocity v is kept for the end of the substep, else into the explicit terms.
+/// into the values of ValueSlot; unused slots hold kValueOne), summed into the implicit matrix
+/// H(output, v) when velocity v is kept for the end of the substep, else into the explicit terms.
 struct CompiledTerm {
   bool implicit = false;
   std::uint8_t sum = 0;  ///< index into the sums: H column-major [0, 36), explicit [36, 42)
