@@ -38,13 +38,19 @@ void AddSchool(btDiscreteDynamicsWorld* world, const std::vector<btRigidBody*>& 
 
 namespace {
 
-TEST(ReadmeExample, TurnsAnOrdinaryRigidBodyIntoASinkingSphere) {
+// A plain Bullet world, z up, as a user has one.
+struct BareWorld {
+  BareWorld() { world.setGravity(btVector3(0, 0, -9.81)); }
   btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher(&config);
+  btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
-  world.setGravity(btVector3(0, 0, -9.81));
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+};
+
+TEST(ReadmeExample, TurnsAnOrdinaryRigidBodyIntoASinkingSphere) {
+  BareWorld bare;
+  btDiscreteDynamicsWorld& world = bare.world;
   btSphereShape shape(0.5);
   btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -50)));
   btRigidBody body(btRigidBody::btRigidBodyConstructionInfo(1, &motion, &shape));
@@ -61,12 +67,8 @@ TEST(ReadmeExample, TurnsAnOrdinaryRigidBodyIntoASinkingSphere) {
 }
 
 TEST(ReadmeExample, ASchoolOfSpheresSinksAtItsTerminalVelocities) {
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher(&config);
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
-  world.setGravity(btVector3(0, 0, -9.81));
+  BareWorld bare;
+  btDiscreteDynamicsWorld& world = bare.world;
   avalon::Water water({}, avalon::ToEigen(world.getGravity()));
   btSphereShape shape(0.5);
   std::vector<std::unique_ptr<btRigidBody>> owned;
