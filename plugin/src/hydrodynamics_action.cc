@@ -7,9 +7,7 @@
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <LinearMath/btIDebugDraw.h>
-#include <Eigen/LU>
 
-#include "avalon/added_mass.h"
 #include "avalon/frames.h"
 #include "avalon/water.h"
 #include "internal/compiled_model.h"
