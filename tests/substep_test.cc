@@ -82,6 +82,20 @@ TEST(SmallSolve, RefusesNonFiniteInput) {
   EXPECT_FALSE(Solves(A, b));
 }
 
+TEST(RotateByAngularVelocity, MatchesTheExponentialMapAtSmallAndLargeAngles) {
+  // exp(dt S(ω)) x against Eigen's angle-axis rotation, on both sides of the Taylor threshold.
+  const Vector3 x(0.3, -1.2, 2.0);
+  for (double angle : {0.0, 1e-9, 1e-4, 0.05, 0.0999, 0.1001, 0.5, 2.0, 3.1}) {
+    const Vector3 axis = Vector3(1, 2, -0.5).normalized();
+    const double dt = 0.01;
+    const Vector3 w = angle / dt * axis;
+    Vector3 y;
+    internal::RotateByAngularVelocity(w.data(), dt, x.data(), y.data());
+    const Vector3 expected = Eigen::AngleAxisd(angle, axis) * x;
+    EXPECT_LE((y - expected).norm(), 2e-15 * x.norm()) << "angle " << angle;  // a few ulps
+  }
+}
+
 // The four-lane substep (the fleet's) against the one-lane substep (the action's), on random
 // vehicles of a real model: every output of every lane, bit for bit. One lane needs the pivoting
 // fallback and one holds a NaN, and neither may disturb the others.
@@ -143,6 +157,9 @@ TEST_P(SubstepLanesTest, FourLanesComputeExactlyWhatOneComputes) {
         }
       }
       if (lane == 3 && trial == 7) l.tau[4] = std::numeric_limits<double>::quiet_NaN();
+      if (lane == 0 && trial % 4 == 0) {
+        for (double& w : l.w_W) w *= 80;  // over 0.1 rad a substep: the libm path of the rotation
+      }
       internal::ReadKinematics(c, &l);
       internal::RelativeVelocity(&l);
       internal::Step(c, &l);
