@@ -95,22 +95,8 @@ double HydrodynamicsAction::KineticEnergy() const {
 
 void HydrodynamicsAction::ReadState() {
   Substep& k = *substep_;
-  internal::SubstepLanes<double>& l = k.lanes;
-  internal::ReadBody(*body_, k.shadow, l.R_WB, l.p_WB, l.v_W, l.w_W);
-  internal::ReadKinematics(k.constants, &l);
-  VehicleState& s = state_;
-  s.depth = l.position_ned[2];
-  const Vector3 current_W = water_.ned().R_WN() * water_.CurrentNed(s.depth);
-  for (int i = 0; i < 3; ++i) l.current_W[i] = current_W[i];
-  internal::RelativeVelocity(&l);
-  s.time = water_.time();
-  s.R_WS = Mat3(l.R_WS);
-  s.R_NS = water_.ned().R_WN().transpose() * s.R_WS;
-  s.p_WoO_W = Vec3(l.p_WoO_W);
-  s.position_ned = Vec3(l.position_ned);
-  s.nu = Eigen::Map<const Vector6>(l.nu);
-  s.nu_r = Eigen::Map<const Vector6>(l.nu_r);
-  s.current_S = Vec3(l.current_S);
+  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, &k.lanes);
+  internal::SetStateFromReading(k.lanes, water_, &state_);
 }
 
 void HydrodynamicsAction::RefreshState() {

@@ -71,16 +71,6 @@ struct HydrodynamicsFleet::Impl {
   Group& group(int i) { return groups[size_t(i / kLanes)]; }
   static int lane(int i) { return i % kLanes; }
 
-  // Reads vehicle v's body (pose, velocity through the shadow) into a one-lane reading, with the
-  // current at its depth: what the action's ReadState does.
-  void Read(const Vehicle& v, const Water& water, SubstepLanes<double>* l) const {
-    internal::ReadBody(*v.body, v.shadow, l->R_WB, l->p_WB, l->v_W, l->w_W);
-    internal::ReadKinematics(constants, l);
-    const Vector3 current_W = water.ned().R_WN() * water.CurrentNed(l->position_ned[2]);
-    for (int i = 0; i < 3; ++i) l->current_W[i] = current_W[i];
-    internal::RelativeVelocity(l);
-  }
-
   internal::CompiledModel compiled;
   internal::SubstepConstants constants;
   internal::FleetKernels kernels;
@@ -114,7 +104,7 @@ int HydrodynamicsFleet::Add(btRigidBody* body) {
   f.vehicles.push_back(v);
   // Before the first substep, the state is the body as it was given (the action's RefreshState).
   SubstepLanes<double> l{};
-  f.Read(v, water_, &l);
+  internal::ReadVehicle(*v.body, v.shadow, f.constants, water_, &l);
   Impl::Group& g = f.group(index);
   const int lane = Impl::lane(index);
   for (int i = 0; i < kControlSlots; ++i) g.controls[i][lane] = 0;
@@ -190,19 +180,15 @@ VehicleState HydrodynamicsFleet::state(int vehicle) const {
   const Impl::Group& g = impl_->group(vehicle);
   const int lane = Impl::lane(vehicle);
   SubstepLanes<double> l{};
-  impl_->Read(v, water_, &l);
-  const VehicleModel& model = impl_->compiled.model();
+  internal::ReadVehicle(*v.body, v.shadow, impl_->constants, water_, &l);
   VehicleState s;
-  s.time = water_.time();
-  s.R_WS = Eigen::Map<const Matrix3>(l.R_WS);
-  s.R_NS = water_.ned().R_WN().transpose() * s.R_WS;
-  s.p_WoO_W = Vector3(l.p_WoO_W[0], l.p_WoO_W[1], l.p_WoO_W[2]);
-  s.position_ned = Vector3(l.position_ned[0], l.position_ned[1], l.position_ned[2]);
-  s.depth = s.position_ned.z();
+  internal::SetStateFromReading(l, water_, &s);
+  // The velocity is the one the last substep ended with, as the action's state() has it.
   for (int i = 0; i < 6; ++i) s.nu_r[i] = g.nu_r[i][lane];
   for (int i = 0; i < 3; ++i) s.current_S[i] = g.current_S[i][lane];
   s.nu = s.nu_r;
   s.nu.head<3>() += s.current_S;
+  const VehicleModel& model = impl_->compiled.model();
   s.mass = model.mass.mass;
   s.center_of_gravity = model.mass.center_of_gravity;
   s.submerged_volume = model.hydrostatics.displaced_volume;

@@ -218,6 +218,27 @@ void CompiledModel::SetDampingScale(double dt, double damping_scale, SubstepCons
   c->cross_flow_scale = -dt * damping_scale;
 }
 
+void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
+                 const Water& water, SubstepLanes<double>* l) {
+  ReadBody(body, shadow, l->R_WB, l->p_WB, l->v_W, l->w_W);
+  ReadKinematics(c, l);
+  const Vector3 current_W = water.ned().R_WN() * water.CurrentNed(l->position_ned[2]);
+  for (int i = 0; i < 3; ++i) l->current_W[i] = current_W[i];
+  RelativeVelocity(l);
+}
+
+void SetStateFromReading(const SubstepLanes<double>& l, const Water& water, VehicleState* s) {
+  s->time = water.time();
+  s->R_WS = Eigen::Map<const Matrix3>(l.R_WS);
+  s->R_NS = water.ned().R_WN().transpose() * s->R_WS;
+  s->p_WoO_W = Eigen::Map<const Vector3>(l.p_WoO_W);
+  s->position_ned = Eigen::Map<const Vector3>(l.position_ned);
+  s->depth = l.position_ned[2];
+  s->nu = Eigen::Map<const Vector6>(l.nu);
+  s->nu_r = Eigen::Map<const Vector6>(l.nu_r);
+  s->current_S = Eigen::Map<const Vector3>(l.current_S);
+}
+
 int TakeOverBody(btRigidBody* body, double mass, const Vector3& inertia_B, const char* who) {
   if (body == nullptr) throw std::invalid_argument(std::string(who) + ": body is null");
   if (body->isStaticOrKinematicObject() || body->getInvMass() == 0) {

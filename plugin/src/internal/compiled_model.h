@@ -13,6 +13,7 @@
 #include "avalon/effector.h"
 #include "avalon/types.h"
 #include "avalon/vehicle_model.h"
+#include "avalon/vehicle_state.h"
 #include "internal/substep.h"
 
 namespace avalon {
@@ -88,6 +89,13 @@ struct VelocityShadow {
 /// through the shadow [m, m/s, rad/s], W.
 void ReadBody(const btRigidBody& body, const VelocityShadow& shadow, double* R_WB, double* p_WB,
               double* v_W, double* w_W);
+
+/// One vehicle's reading for a substep (the action's, and the fleet's state()): the body through
+/// the shadow, ReadKinematics, the current at O's depth and RelativeVelocity.
+void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
+                 const Water& water, SubstepLanes<double>* l);
+/// Sets the clock, pose, velocities and current of *s from a reading.
+void SetStateFromReading(const SubstepLanes<double>& l, const Water& water, VehicleState* s);
 
 /// Takes over a body's dynamics: its mass and diagonal inertia, no Bullet gravity (weight is
 /// applied with the dry mass), no damping, no gyroscopic term, never sleeping. Returns its flags,
