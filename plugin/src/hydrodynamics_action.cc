@@ -88,9 +88,7 @@ void HydrodynamicsAction::SetControl(ControlSlot slot, double value) {
 }
 
 double HydrodynamicsAction::KineticEnergy() const {
-  const Matrix6& M_A = substep_->compiled.added_mass_O();
-  const Matrix6 M_RB = mass_matrix_ - M_A;
-  return 0.5 * state_.nu.dot(M_RB * state_.nu) + 0.5 * state_.nu_r.dot(M_A * state_.nu_r);
+  return internal::KineticEnergy(substep_->constants, state_.nu, state_.nu_r);
 }
 
 void HydrodynamicsAction::ReadState() {

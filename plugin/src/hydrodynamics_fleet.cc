@@ -199,9 +199,7 @@ VehicleState HydrodynamicsFleet::state(int vehicle) const {
 
 double HydrodynamicsFleet::KineticEnergy(int vehicle) const {
   const VehicleState s = state(vehicle);
-  const Matrix6& M_A = impl_->compiled.added_mass_O();
-  const Matrix6 M_RB = Eigen::Map<const Matrix6>(impl_->constants.M) - M_A;
-  return 0.5 * s.nu.dot(M_RB * s.nu) + 0.5 * s.nu_r.dot(M_A * s.nu_r);
+  return internal::KineticEnergy(impl_->constants, s.nu, s.nu_r);
 }
 
 void HydrodynamicsFleet::debugDraw(btIDebugDraw* drawer) {

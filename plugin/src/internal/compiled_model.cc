@@ -239,6 +239,12 @@ void SetStateFromReading(const SubstepLanes<double>& l, const Water& water, Vehi
   s->current_S = Eigen::Map<const Vector3>(l.current_S);
 }
 
+double KineticEnergy(const SubstepConstants& c, const Vector6& nu, const Vector6& nu_r) {
+  const Eigen::Map<const Matrix6> M(c.M), M_A(c.M_A);
+  const Matrix6 M_RB = M - M_A;
+  return 0.5 * nu.dot(M_RB * nu) + 0.5 * nu_r.dot(M_A * nu_r);
+}
+
 int TakeOverBody(btRigidBody* body, double mass, const Vector3& inertia_B, const char* who) {
   if (body == nullptr) throw std::invalid_argument(std::string(who) + ": body is null");
   if (body->isStaticOrKinematicObject() || body->getInvMass() == 0) {

@@ -97,6 +97,10 @@ void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const Su
 /// Sets the clock, pose, velocities and current of *s from a reading.
 void SetStateFromReading(const SubstepLanes<double>& l, const Water& water, VehicleState* s);
 
+/// Kinetic energy of body and entrained water, ½ νᵀ M_RB ν + ½ ν_rᵀ M_A ν_r [J], with c's mass
+/// matrices (M_RB = M − M_A).
+double KineticEnergy(const SubstepConstants& c, const Vector6& nu, const Vector6& nu_r);
+
 /// Takes over a body's dynamics: its mass and diagonal inertia, no Bullet gravity (weight is
 /// applied with the dry mass), no damping, no gyroscopic term, never sleeping. Returns its flags,
 /// for ReleaseBody. Throws std::invalid_argument if the body is null, static or kinematic.
