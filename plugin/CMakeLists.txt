@@ -13,7 +13,8 @@ target_link_libraries(avalon
   PRIVATE tomlplusplus::tomlplusplus assimp::assimp)
 set_target_properties(avalon PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Core: water, vehicle model, hydrodynamics action, vehicle files.
+# Core: water, vehicle model, hydrodynamics action, vehicle files (the model, and the vehicle with
+# its actuators).
 target_sources(avalon PRIVATE
   src/added_mass.cc
   src/error.cc
@@ -23,6 +24,7 @@ target_sources(avalon PRIVATE
   src/hull.cc
   src/hydrodynamics_action.cc
   src/hydrodynamics_fleet.cc
+  src/vehicle.cc
   src/vehicle_file.cc
   src/vehicle_model.cc
   src/water.cc
@@ -47,6 +49,9 @@ endif()
 # Subsystems.
 add_subdirectory(src/geometry)
 add_subdirectory(src/actuators)
+
+# Docking (mating, submarine, autopilot, vehicle rig, manoeuvres) and scenarios are their own
+# library on top of this one: avalon::docking.
 add_subdirectory(src/docking)
 add_subdirectory(src/scenario)
 

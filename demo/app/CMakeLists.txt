@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 # The session and scene glue, shared by the program and its tests.
 add_library(avalon_demo_app STATIC demo_scene.cc demo_session.cc)
 target_include_directories(avalon_demo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(avalon_demo_app PUBLIC avalon::avalon avalon::dis avalon_render)
+target_link_libraries(avalon_demo_app PUBLIC avalon::docking avalon::dis avalon_render)
 avalon_set_warnings(avalon_demo_app)
 
 add_executable(avalon-demo app_main.cc)

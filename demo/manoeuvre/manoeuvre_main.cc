@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "avalon/actuators/manoeuvres.h"
+#include "avalon/docking/manoeuvres.h"
 
 namespace {
 

@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "avalon/actuators/ballast.h"
-#include "avalon/actuators/manoeuvres.h"
 #include "avalon/actuators/propulsor.h"
 #include "avalon/actuators/thruster.h"
 #include "avalon/actuators/trim.h"
-#include "avalon/actuators/vehicle_rig.h"
 #include "avalon/added_mass.h"
+#include "avalon/docking/manoeuvres.h"
+#include "avalon/docking/vehicle_rig.h"
 #include "avalon/hull.h"
 #include "avalon/vehicle.h"
 #include "avalon/vehicle_file.h"

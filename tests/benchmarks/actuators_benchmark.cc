@@ -8,7 +8,7 @@
 #include "avalon/actuators/propulsor.h"
 #include "avalon/actuators/thruster.h"
 #include "avalon/actuators/trim.h"
-#include "avalon/actuators/vehicle_rig.h"
+#include "avalon/docking/vehicle_rig.h"
 #include "avalon/vehicle.h"
 
 namespace avalon {

@@ -66,6 +66,7 @@ if(TARGET avalon_dis_benchmark)
   target_link_libraries(avalon_dis_benchmark PRIVATE avalon::dis)
 endif()
 
-# The Player/Ghost loop on a vehicle simulated by the hydrodynamics action (tests/support world).
+# The Player/Ghost loop on a vehicle simulated by the hydrodynamics action (tests/support world),
+# and on the docking scenario's DSRV (avalon::docking's runner).
 avalon_add_test(avalon_dis_vehicle_tests SOURCES simulated_vehicle_test.cc docking_run_test.cc
-  LIBS avalon::dis)
+  LIBS avalon::dis avalon::docking)

@@ -3,4 +3,5 @@
 avalon_add_test(avalon_docking_tests SOURCES
   autopilot_test.cc
   mating_test.cc
-  submarine_model_test.cc)
+  submarine_model_test.cc
+  LIBS avalon::docking)

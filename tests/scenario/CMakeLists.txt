@@ -1,4 +1,7 @@
 # Tests of the scenario runner: scenario files, and the issue's docking checks on the scenarios of
 # assets/scenarios. The benchmark runs the full docking scenario without rendering.
-avalon_add_test(avalon_scenario_tests SOURCES scenario_test.cc)
+avalon_add_test(avalon_scenario_tests SOURCES scenario_test.cc LIBS avalon::docking)
 avalon_add_benchmark(avalon_scenario_benchmark ${PROJECT_SOURCE_DIR}/tests/benchmarks/scenario_benchmark.cc)
+if(TARGET avalon_scenario_benchmark)
+  target_link_libraries(avalon_scenario_benchmark PRIVATE avalon::docking)
+endif()

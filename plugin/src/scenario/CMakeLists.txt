@@ -1,5 +1,5 @@
-# Sources of the scenario subsystem (target_sources into avalon): scenario files, the world they
-# describe, and the headless runner with its telemetry and summary.
-target_sources(avalon PRIVATE
+# Sources of the scenario subsystem (target_sources into avalon_docking, plugin/src/docking): scenario
+# files, the world they describe, and the headless runner with its telemetry and summary.
+target_sources(avalon_docking PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/runner.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc)

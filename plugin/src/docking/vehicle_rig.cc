@@ -1,4 +1,4 @@
-#include "avalon/actuators/vehicle_rig.h"
+#include "avalon/docking/vehicle_rig.h"
 
 #include <cmath>
 

@@ -1,9 +1,9 @@
-#include "avalon/actuators/manoeuvres.h"
+#include "avalon/docking/manoeuvres.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "avalon/actuators/vehicle_rig.h"
+#include "avalon/docking/vehicle_rig.h"
 #include "avalon/vehicle.h"
 
 namespace avalon {
