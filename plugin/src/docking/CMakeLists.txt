@@ -1,8 +1,8 @@
 # avalon_docking (avalon::docking): the DSRV docking layer on top of the hydrodynamics library.
 # This folder holds the mating state machine and skirt seal physics, the thesis's kinematic
-# submarine, the DSRV's autopilot and docking guidance, the vehicle rig (one vehicle alone in open
-# water) and the standard manoeuvres run on it; plugin/src/scenario adds the scenario files and the
-# headless runner. Headers live under plugin/include/avalon/docking/ and .../scenario/.
+# submarine, the DSRV's autopilot and docking guidance, its trim controller, the vehicle rig (one
+# vehicle alone in open water) and the standard manoeuvres run on it; plugin/src/scenario adds the
+# scenario files and the headless runner. Headers live under plugin/include/avalon/docking/ and .../scenario/.
 include(GNUInstallDirs)
 
 add_library(avalon_docking
@@ -10,6 +10,7 @@ add_library(avalon_docking
   manoeuvres.cc
   mating.cc
   submarine_model.cc
+  trim_controller.cc
   vehicle_rig.cc)
 add_library(avalon::docking ALIAS avalon_docking)
 set_target_properties(avalon_docking PROPERTIES EXPORT_NAME docking POSITION_INDEPENDENT_CODE ON)

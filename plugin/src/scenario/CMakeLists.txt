@@ -1,5 +1,9 @@
 # Sources of the scenario subsystem (target_sources into avalon_docking, plugin/src/docking): scenario
-# files, the world they describe, and the headless runner with its telemetry and summary.
+# files, the docking world they describe (bodies, shapes, contacts, clearance), the headless runner,
+# its CSV telemetry, and the criteria and summary report.
 target_sources(avalon_docking PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/docking_world.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/runner.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/summary.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/telemetry.cc)

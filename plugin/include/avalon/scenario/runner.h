@@ -10,6 +10,10 @@
 // A renderer steps it frame by frame (Advance) and reads every body's pose, the DSRV's
 // VehicleState, the actuators, the mating phase and skirt pressure between frames.
 //
+// Inside (plugin/src/scenario/): docking_world.h builds the Bullet bodies and shapes and reads
+// contacts and clearance; telemetry.h writes the CSV; summary.h checks the criteria and writes the
+// report; the trim systems are driven by TrimController (avalon/docking/trim_controller.h).
+//
 // World frame W: z up, gravity (0, 0, −g); NED's north is W's +y, east +x, the NED origin at
 // W's origin (the mean free surface). Same scenario, same telemetry, bit for bit: fixed substep,
 // no wall clock, timeline and effectors in file order.
@@ -23,8 +27,10 @@
 #include "avalon/docking/autopilot.h"
 #include "avalon/docking/mating.h"
 #include "avalon/docking/submarine_model.h"
+#include "avalon/docking/trim_controller.h"
 #include "avalon/frames.h"
 #include "avalon/scenario/scenario.h"
+#include "avalon/scenario/summary.h"
 #include "avalon/vehicle_state.h"
 
 class btDiscreteDynamicsWorld;
@@ -40,33 +46,6 @@ struct BodyPose {
   Matrix3 R_WB = Matrix3::Identity();
   Vector3 p_W = Vector3::Zero();
 };
-
-/// The outcome of a run.
-struct ScenarioSummary {
-  std::string name;
-  bool passed = false;
-  std::vector<std::string> failed_criteria;  ///< empty when passed
-  double time = 0;                           ///< simulated [s]
-  MatingPhase final_phase = MatingPhase::kFree;
-  double phase_times[kMatingPhaseCount];  ///< first entry [s], < 0 if never
-  bool landed = false;
-  double landing_speed = 0;  ///< [m/s]
-  bool hard_landing = false;
-  double landing_impulse = 0;       ///< peak rim–seat impulse of the first second [N·s]
-  double peak_contact_impulse = 0;  ///< any DSRV contact, any substep [N·s]
-  double min_clearance = 0;         ///< DSRV hull to submarine hull and sail [m]
-  bool hull_contact = false;        ///< DSRV hull touched the submarine
-  double min_rim_height = 0;        ///< rim centre above the target seat [m]
-  bool mating_failed = false;
-  std::string mating_failure;
-  bool lifted_clear = false;
-  int rescuees_aboard = 0;
-  std::vector<MatingEvent> events;
-  std::vector<std::string> notes;  ///< guidance messages (trim authority, ...)
-};
-
-/// Writes the summary as text (what avalon-sim prints).
-void WriteSummary(const ScenarioSummary& summary, std::ostream& out);
 
 class ScenarioRunner {
  public:
@@ -106,6 +85,8 @@ class ScenarioRunner {
   const SubmarineModel& submarine() const { return *sub_model_; }
   const MatingMonitor& mating() const { return *mating_; }
   const Autopilot& autopilot() const { return *autopilot_; }
+  /// The trim systems as the autopilot and the timeline drive them, and their reach.
+  const TrimController& trim() const { return *trim_; }
   /// Thrust fraction [-1, 1] the autopilot asked of each allocator channel.
   const AutopilotOutputs& controls() const { return controls_; }
   /// Names of the allocator channels (thrusters and propulsor), in order.
@@ -122,12 +103,8 @@ class ScenarioRunner {
   struct Impl;
   void ApplyTimeline();
   void MoveSubmarine();
-  void ReadContacts();
   void UpdateControls();
   SeatTarget CurrentSeat() const;
-  double GjkClearance();  ///< hull–submarine distance while apart, 0 once touching [m]
-  void WriteTelemetryHeader();
-  void WriteTelemetryRow();
 
   Scenario scenario_;
   double substep_;
@@ -142,6 +119,7 @@ class ScenarioRunner {
   std::unique_ptr<SubmarineModel> sub_model_;
   std::unique_ptr<MatingMonitor> mating_;
   std::unique_ptr<Autopilot> autopilot_;
+  std::unique_ptr<TrimController> trim_;
   AutopilotOutputs controls_;
   std::vector<std::string> channel_names_;
   size_t next_event_ = 0;
@@ -151,8 +129,6 @@ class ScenarioRunner {
   double min_rim_height_ = 1e300;
   bool hull_contact_ = false;
   double peak_impulse_ = 0;
-  double next_telemetry_ = 0;
-  std::ostream* telemetry_ = nullptr;
 };
 
 }  // namespace avalon

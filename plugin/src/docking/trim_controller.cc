@@ -1,0 +1,70 @@
+#include "avalon/docking/trim_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "avalon/actuators/trim.h"
+#include "avalon/docking/autopilot.h"
+
+namespace avalon {
+
+TrimController::TrimController(std::vector<TrimSystem*> trims, const VehicleState& s0)
+    : trims_(std::move(trims)) {
+  for (const TrimSystem* trim : trims_) manual_.push_back(trim->forward_fraction());
+  // Trim authority: the largest CG shift across and along the hull, against the righting arm.
+  const double bg = (s0.center_of_gravity - s0.center_of_buoyancy).z();
+  double dy = 0, dx = 0;
+  for (const TrimSystem* trim : trims_) {
+    const Vector3 span = trim->settings().forward_position - trim->settings().aft_position;
+    dy += 0.5 * trim->settings().mass * std::abs(span.y());
+    dx += 0.5 * trim->settings().mass * std::abs(span.x());
+  }
+  const double mass0 = std::max(1.0, s0.mass);
+  roll_authority_ = bg > 0 ? std::atan(dy / mass0 / bg) : 0.5 * M_PI;
+  pitch_authority_ = bg > 0 ? std::atan(dx / mass0 / bg) : 0.5 * M_PI;
+}
+
+bool TrimController::Has(std::string_view name) const {
+  return std::any_of(trims_.begin(), trims_.end(),
+                     [&](const TrimSystem* t) { return t->name() == name; });
+}
+
+void TrimController::SetManual(std::string_view name, double forward_fraction) {
+  for (size_t i = 0; i < trims_.size(); ++i) {
+    if (trims_[i]->name() == name) manual_[i] = forward_fraction;
+  }
+}
+
+void TrimController::HoldManual() {
+  for (size_t i = 0; i < trims_.size(); ++i) trims_[i]->SetForwardFraction(manual_[i]);
+}
+
+void TrimController::Update(double dt, const VehicleState& s, double roll_target,
+                            double pitch_target) {
+  if (trims_.empty()) return;
+  // Move the CG to where the target attitude is the equilibrium (TrimFeedForward), with integral
+  // action on the attitude error for what the feed-forward does not know.
+  const Vector3 gb = s.center_of_gravity - s.center_of_buoyancy;
+  const double bg = std::max(0.0, gb.z());
+  const double e_roll = roll_target - s.attitude().roll;
+  const double e_pitch = pitch_target - s.attitude().pitch;
+  // Slow next to the trim's transfer rate and the roll period, so the loop does not hunt.
+  constexpr double kTrimIntegralTime = 60.0;  // [s]
+  constexpr double kTrimIntegralLimit = 0.1;  // [rad]
+  integral_ += dt / kTrimIntegralTime * Eigen::Vector2d(e_roll, e_pitch);
+  integral_ = integral_.cwiseMax(-kTrimIntegralLimit).cwiseMin(kTrimIntegralLimit);
+  const Eigen::Vector2d want =
+      TrimFeedForward(bg, roll_target + integral_.x(), pitch_target + integral_.y());
+  // Required shift of the CG in S (x, y) and the trim moment that gives it.
+  const Vector3 shift(want.y() - gb.x(), want.x() - gb.y(), 0);
+  const Vector3 moment = s.mass * shift;
+  for (TrimSystem* trim : trims_) {
+    const Vector3 span = trim->settings().forward_position - trim->settings().aft_position;
+    const double reach = trim->settings().mass * span.squaredNorm();
+    if (!(reach > 0)) continue;
+    trim->SetForwardFraction(trim->forward_fraction() + moment.dot(span) / reach);
+  }
+}
+
+}  // namespace avalon

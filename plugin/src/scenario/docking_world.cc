@@ -1,0 +1,194 @@
+#include "scenario/docking_world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+
+namespace avalon::internal {
+namespace {
+
+btTransform ToTransform(const Matrix3& R, const Vector3& p) {
+  return btTransform(ToBullet(R), ToBullet(p));
+}
+
+}  // namespace
+
+DockingWorld::DockingWorld(const Scenario& sc) {
+  world = std::make_unique<btDiscreteDynamicsWorld>(&dispatcher, &broadphase, &solver,
+                                                    &collision_configuration);
+  world->setGravity(btVector3(0, 0, btScalar(-kGravity)));
+  // Deterministic solver order (no randomisation), as for every run of the same scenario.
+  world->getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+  world->getSolverInfo().m_numIterations = 20;
+
+  // Seabed: a plane at the scenario's depth.
+  seabed_shape =
+      std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(-sc.seabed_depth));
+  seabed_body = std::make_unique<btRigidBody>(
+      btRigidBody::btRigidBodyConstructionInfo(0, nullptr, seabed_shape.get()));
+  seabed_body->setFriction(btScalar(sc.seabed_friction));
+  world->addRigidBody(seabed_body.get());
+}
+
+DockingWorld::~DockingWorld() {
+  if (dsrv_body) world->removeRigidBody(dsrv_body.get());
+  if (sub_body) world->removeRigidBody(sub_body.get());
+  world->removeRigidBody(seabed_body.get());
+}
+
+SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc) {
+  // Submarine: capsule hull, sail box and seat discs, in its SNAME frame (the body frame).
+  const SubmarineSpec& ss = sc.submarine;
+  const double radius = 0.5 * ss.diameter;
+  sub_shape = std::make_unique<btCompoundShape>(false);
+  auto hull = std::make_unique<btCapsuleShapeX>(btScalar(radius), btScalar(ss.length - 2 * radius));
+  sub_hull = hull.get();
+  sub_shape->addChildShape(btTransform::getIdentity(), hull.get());
+  shapes.push_back(std::move(hull));
+  auto sail = std::make_unique<btBoxShape>(ToBullet(Vector3(0.5 * ss.sail_size.cwiseMax(0.02))));
+  sub_sail = sail.get();
+  sub_shape->addChildShape(ToTransform(Matrix3::Identity(), ss.sail_position), sail.get());
+  shapes.push_back(std::move(sail));
+  constexpr double kSeatThickness = 0.2;
+  for (const SeatSpec& seat : ss.seats) {
+    // A disc whose face (its −z side in S, "up") is at the seat position.
+    auto disc = std::make_unique<btCylinderShapeZ>(
+        btVector3(btScalar(seat.radius), btScalar(seat.radius), btScalar(0.5 * kSeatThickness)));
+    const Vector3 c = seat.position + Vector3(0, 0, 0.5 * kSeatThickness);
+    sub_shape->addChildShape(ToTransform(Matrix3::Identity(), c), disc.get());
+    shapes.push_back(std::move(disc));
+  }
+  SubmarineMotion motion;
+  motion.position_ned = ss.position_ned;
+  motion.attitude = ss.attitude;
+  motion.speed = ss.speed;
+  motion.yaw_rate = ss.yaw_rate;
+  if (ss.mode == "resting") {
+    // On the bed: the lowest point of the listed, trimmed capsule touches the seabed.
+    const Matrix3 R_NS = RotationFromEuler(ss.attitude);
+    const Vector3 axis_ned = R_NS.col(0);
+    const double half = 0.5 * ss.length - radius;
+    motion.position_ned.z() = sc.seabed_depth - radius - half * std::abs(axis_ned.z());
+    motion.speed = 0;
+    motion.yaw_rate = 0;
+  }
+  return motion;
+}
+
+void DockingWorld::AddSubmarine(const Scenario& sc, const Matrix3& R_WS_sub,
+                                const Vector3& p_W_sub) {
+  const SubmarineSpec& ss = sc.submarine;
+  btRigidBody::btRigidBodyConstructionInfo sub_info(0, nullptr, sub_shape.get());
+  sub_info.m_startWorldTransform = ToTransform(R_WS_sub, p_W_sub);
+  sub_info.m_friction = btScalar(0.8);
+  sub_body = std::make_unique<btRigidBody>(sub_info);
+  if (ss.mode == "moving") {
+    sub_body->setCollisionFlags(sub_body->getCollisionFlags() |
+                                btCollisionObject::CF_KINEMATIC_OBJECT);
+    sub_body->setActivationState(DISABLE_DEACTIVATION);
+  }
+  world->addRigidBody(sub_body.get());
+}
+
+btRigidBody* DockingWorld::AddDsrv(const Scenario& sc, const VehicleModel& model,
+                                   const NedFrame& ned) {
+  // DSRV: the vehicle file's model on a compound of a capsule and the rim spheres.
+  const DsrvSpec& ds = sc.dsrv;
+  R_BS = model.R_BS;
+  p_BoO_B = model.p_BoO_B();
+  auto to_B = [&](const Vector3& p_S) { return Vector3(p_BoO_B + R_BS * p_S); };
+  dsrv_shape = std::make_unique<btCompoundShape>(false);
+  const double r_hull = 0.5 * ds.hull_diameter;
+  auto hull =
+      std::make_unique<btCapsuleShapeX>(btScalar(r_hull), btScalar(ds.hull_length - 2 * r_hull));
+  dsrv_hull = hull.get();
+  // The capsule's axis is x in S; in B it is R_BS x.
+  Matrix3 R_B_capsule = R_BS;
+  dsrv_shape->addChildShape(ToTransform(R_B_capsule, to_B(ds.hull_center)), hull.get());
+  shapes.push_back(std::move(hull));
+  // Rim: spheres around the rim circle, their lowest points on the rim face.
+  const Vector3 axis = ds.rim_axis;
+  const Vector3 e1 = axis.unitOrthogonal();
+  const Vector3 e2 = axis.cross(e1);
+  const double rim_r = sc.mating.skirt.rim_radius;
+  rim_count = ds.rim_spheres;
+  for (int i = 0; i < ds.rim_spheres; ++i) {
+    const double phi = 2.0 * M_PI * i / ds.rim_spheres;
+    const Vector3 p_S = ds.rim_center + rim_r * (std::cos(phi) * e1 + std::sin(phi) * e2) -
+                        ds.rim_sphere_radius * axis;
+    auto sphere = std::make_unique<btSphereShape>(btScalar(ds.rim_sphere_radius));
+    dsrv_shape->addChildShape(ToTransform(Matrix3::Identity(), to_B(p_S)), sphere.get());
+    shapes.push_back(std::move(sphere));
+  }
+  const Matrix3 R_WN = ned.R_WN();
+  const EulerAngles& a0 = ds.attitude;
+  const Matrix3 R_WS = R_WN * RotationFromEuler(a0);
+  const Matrix3 R_WB = R_WS * R_BS.transpose();
+  const Vector3 p_WO = ned.PositionWorld(ds.position_ned);
+  const Vector3 p_WB = p_WO - R_WB * p_BoO_B;
+  dsrv_motion = std::make_unique<btDefaultMotionState>(ToTransform(R_WB, p_WB));
+  btVector3 inertia(1, 1, 1);
+  dsrv_shape->calculateLocalInertia(btScalar(model.mass.mass), inertia);
+  btRigidBody::btRigidBodyConstructionInfo dsrv_info(btScalar(model.mass.mass), dsrv_motion.get(),
+                                                     dsrv_shape.get(), inertia);
+  dsrv_info.m_friction = btScalar(ds.friction);
+  dsrv_body = std::make_unique<btRigidBody>(dsrv_info);
+  dsrv_body->setLinearVelocity(ToBullet(Vector3(R_WS * ds.velocity)));
+  world->addRigidBody(dsrv_body.get());
+  return dsrv_body.get();
+}
+
+DockingContacts DockingWorld::ReadContacts(int target_seat) {
+  DockingContacts c;
+  const int seat_child = seat_first + target_seat;
+  btDispatcher* d = world->getDispatcher();
+  for (int i = 0; i < d->getNumManifolds(); ++i) {
+    const btPersistentManifold* pm = d->getManifoldByIndexInternal(i);
+    const bool dsrv0 = pm->getBody0() == dsrv_body.get();
+    const bool dsrv1 = pm->getBody1() == dsrv_body.get();
+    if (!dsrv0 && !dsrv1) continue;
+    const btCollisionObject* other = dsrv0 ? pm->getBody1() : pm->getBody0();
+    const bool with_sub = other == sub_body.get();
+    for (int j = 0; j < pm->getNumContacts(); ++j) {
+      const btManifoldPoint& pt = pm->getContactPoint(j);
+      if (pt.getDistance() > kContactDistance) continue;
+      c.impulse += double(pt.getAppliedImpulse());
+      if (!with_sub) continue;
+      const int dsrv_child = dsrv0 ? pt.m_index0 : pt.m_index1;
+      const int sub_child = dsrv0 ? pt.m_index1 : pt.m_index0;
+      const bool rim = dsrv_child >= rim_first && dsrv_child < rim_first + rim_count;
+      if (rim && sub_child == seat_child) {
+        ++c.rim_contacts;
+        c.rim_impulse += double(pt.getAppliedImpulse());
+      }
+      if (dsrv_child == 0 && sub_child < seat_first) {
+        c.hull_contact = true;
+        c.hull_distance = std::min(c.hull_distance, double(pt.getDistance()));
+      }
+    }
+  }
+  return c;
+}
+
+double DockingWorld::GjkClearance() {
+  // Hull clearance: GJK between the DSRV's hull capsule and the submarine's hull and sail while
+  // apart; once they touch, the deepest contact point (negative: penetration).
+  const btTransform X_dsrv = dsrv_body->getWorldTransform() * dsrv_shape->getChildTransform(0);
+  double clearance = 1e300;
+  for (int child = 0; child < 2; ++child) {
+    btConvexShape* shape = child == 0 ? sub_hull : sub_sail;
+    btGjkPairDetector gjk(dsrv_hull, shape, &simplex, nullptr);
+    btGjkPairDetector::ClosestPointInput input;
+    input.m_transformA = X_dsrv;
+    input.m_transformB = sub_body->getWorldTransform() * sub_shape->getChildTransform(child);
+    btPointCollector result;
+    gjk.getClosestPoints(input, result, nullptr);
+    if (result.m_hasResult)
+      clearance = std::min(clearance, std::max(0.0, double(result.m_distance)));
+  }
+  return clearance;
+}
+
+}  // namespace avalon::internal

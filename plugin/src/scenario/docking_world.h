@@ -1,0 +1,89 @@
+// DockingWorld: the Bullet world of a docking scenario — its bodies and their collision shapes
+// (the seabed, the submarine, the DSRV), what touches what after a substep (the rim on the target
+// seat, the hull on the submarine, any DSRV contact) and the hull clearance. ScenarioRunner owns
+// one; the physics that acts on the bodies (hydrodynamics, mating) is added to its world as
+// actions by the runner.
+//
+// World frame W: z up, gravity (0, 0, −g); the submarine's and the DSRV's body frames are as
+// runner.h states. Shapes today are primitives: the submarine a capsule hull, a sail box and one
+// disc per seat; the DSRV a capsule hull and a ring of rim spheres.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "avalon/docking/submarine_model.h"
+#include "avalon/frames.h"
+#include "avalon/scenario/scenario.h"
+#include "avalon/types.h"
+#include "avalon/vehicle_model.h"
+
+namespace avalon::internal {
+
+/// What the DSRV touched in one substep (manifold points closer than kContactDistance).
+struct DockingContacts {
+  int rim_contacts = 0;          ///< rim points on the target seat
+  double rim_impulse = 0;        ///< their applied impulse [N·s]
+  double hull_distance = 1e300;  ///< deepest DSRV hull – submarine hull/sail point [m]
+  bool hull_contact = false;     ///< the DSRV hull touched the submarine's hull or sail
+  double impulse = 0;            ///< every DSRV contact, with anything [N·s]
+};
+
+/// Standard gravity [m/s²]: the world's gravity is (0, 0, −kGravity), and the water's.
+constexpr double kGravity = 9.80665;
+/// A manifold point closer than this is a contact [m].
+constexpr double kContactDistance = 0.01;
+
+struct DockingWorld {
+  /// The dynamics world with deterministic solver settings, gravity (0, 0, −g) and the seabed.
+  explicit DockingWorld(const Scenario& sc);
+  ~DockingWorld();
+  DockingWorld(const DockingWorld&) = delete;
+  DockingWorld& operator=(const DockingWorld&) = delete;
+
+  /// Builds the submarine's shape and returns where it starts: a resting boat is lowered until
+  /// its lowest point touches the seabed.
+  SubmarineMotion BuildSubmarine(const Scenario& sc);
+  /// Adds the submarine's body at X_WS (static when resting, kinematic when moving).
+  void AddSubmarine(const Scenario& sc, const Matrix3& R_WS, const Vector3& p_W);
+  /// Builds the DSRV's shape and adds its body for the vehicle's model, at the scenario's start
+  /// pose and velocity. Returns the body.
+  btRigidBody* AddDsrv(const Scenario& sc, const VehicleModel& model, const NedFrame& ned);
+
+  /// The contacts of the last substep, for the seat `target_seat` (index in the scenario's seats).
+  DockingContacts ReadContacts(int target_seat);
+  /// Hull–submarine distance while apart, 0 once touching [m] (GJK between the DSRV's hull and
+  /// the submarine's hull and sail).
+  double GjkClearance();
+
+  btDefaultCollisionConfiguration collision_configuration;
+  btCollisionDispatcher dispatcher{&collision_configuration};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  std::unique_ptr<btDiscreteDynamicsWorld> world;
+
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::unique_ptr<btCompoundShape> dsrv_shape;
+  std::unique_ptr<btCompoundShape> sub_shape;
+  std::unique_ptr<btStaticPlaneShape> seabed_shape;
+  std::unique_ptr<btDefaultMotionState> dsrv_motion;
+  std::unique_ptr<btRigidBody> dsrv_body;
+  std::unique_ptr<btRigidBody> sub_body;
+  std::unique_ptr<btRigidBody> seabed_body;
+
+  // Child indices: DSRV hull 0, rim spheres [1, 1 + n); submarine hull 0, sail 1, seats [2, ...).
+  int rim_first = 1;
+  int rim_count = 0;
+  int seat_first = 2;
+  btConvexShape* dsrv_hull = nullptr;
+  btConvexShape* sub_hull = nullptr;
+  btConvexShape* sub_sail = nullptr;
+  btVoronoiSimplexSolver simplex;
+  Matrix3 R_BS = Matrix3::Identity();  ///< the DSRV's SNAME frame S in its body frame B
+  Vector3 p_BoO_B = Vector3::Zero();   ///< from the DSRV's body origin to O [m], B
+};
+
+}  // namespace avalon::internal
