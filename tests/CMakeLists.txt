@@ -43,6 +43,7 @@ if(AVALON_BUILD_TESTS)
     frames_test.cc
     hydrodynamics_action_test.cc
     hydrodynamics_fleet_test.cc
+    lifetime_test.cc
     physics_validation_test.cc
     readme_example_test.cc
     substep_test.cc
@@ -62,6 +63,13 @@ if(AVALON_BUILD_TESTS)
 endif()
 
 avalon_add_benchmark(avalon_core_benchmarks benchmarks/hydrodynamics_benchmark.cc)
+
+# The README's code is the code tests/readme_example_test.cc compiles and runs.
+if(AVALON_BUILD_TESTS)
+  add_test(NAME Docs.ReadmeShowsTheTestedExamples
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeExamples.cmake)
+endif()
 
 # The house style is clang-format (Debian's version 14); CI runs this with the tests.
 find_program(AVALON_CLANG_FORMAT NAMES clang-format-14 clang-format)

@@ -35,7 +35,7 @@ TEST(HydrodynamicsAction, TakesOverGravityDampingGyroscopeAndSleep) {
   EXPECT_NEAR(1.0 / body->getInvMass(), m + 2.0 / 3.0 * kPi * kRho * 0.125, 1e-3 * m);
 }
 
-TEST(HydrodynamicsAction, GivesGravityBackWhenDestroyed) {
+TEST(HydrodynamicsAction, GivesGravityBackWhenReleased) {
   TestWorld world;
   btSphereShape shape(0.5);
   btRigidBody body(btRigidBody::btRigidBodyConstructionInfo(100, nullptr, &shape));
@@ -43,6 +43,7 @@ TEST(HydrodynamicsAction, GivesGravityBackWhenDestroyed) {
   {
     HydrodynamicsAction action(&body, SphereModel(0.5, 1.0, 0.0), world.water());
     EXPECT_EQ(body.getGravity(), btVector3(0, 0, 0));
+    EXPECT_EQ(action.Release(), &body);
   }
   EXPECT_FALSE(body.getFlags() & BT_DISABLE_WORLD_GRAVITY);
   EXPECT_NEAR(body.getGravity().length(), 9.81, 1e-5);

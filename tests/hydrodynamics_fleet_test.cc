@@ -247,12 +247,13 @@ TEST(HydrodynamicsFleet, TakesOverAndGivesBackItsBodies) {
       EXPECT_EQ(body->getActivationState(), DISABLE_DEACTIVATION);
     }
     // Removing vehicle 0 gives its body back; the last vehicle takes its index.
-    fleet.Remove(0);
+    EXPECT_EQ(fleet.Remove(0), &a);
     EXPECT_EQ(fleet.size(), 1);
     EXPECT_EQ(fleet.body(0), &b);
     EXPECT_FALSE(a.getFlags() & BT_DISABLE_WORLD_GRAVITY);
     EXPECT_NEAR(a.getGravity().length(), 9.81, 1e-5);
     EXPECT_THROW(fleet.Remove(1), std::out_of_range);
+    EXPECT_EQ(fleet.Remove(0), &b);
   }
   EXPECT_FALSE(b.getFlags() & BT_DISABLE_WORLD_GRAVITY);
   EXPECT_NEAR(b.getGravity().length(), 9.81, 1e-5);

@@ -54,7 +54,16 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
   RefreshState();
 }
 
-HydrodynamicsAction::~HydrodynamicsAction() { internal::ReleaseBody(body_, saved_flags_, water_); }
+// The body and the water may be gone by now (any teardown order is allowed): touch neither.
+HydrodynamicsAction::~HydrodynamicsAction() = default;
+
+btRigidBody* HydrodynamicsAction::Release() {
+  btRigidBody* body = body_;
+  if (body != nullptr) internal::ReleaseBody(body, saved_flags_, water_);
+  body_ = nullptr;
+  diagnostics_pending_ = false;
+  return body;
+}
 
 const VehicleModel& HydrodynamicsAction::model() const { return substep_->compiled.model(); }
 
@@ -64,7 +73,7 @@ void HydrodynamicsAction::SetHull(std::unique_ptr<Hull> hull) {
     throw std::invalid_argument("HydrodynamicsAction::SetHull: hull volume must be positive");
   hull_ = std::move(hull);
   hull_is_always_submerged_ = dynamic_cast<const SubmergedHull*>(hull_.get()) != nullptr;
-  RefreshState();
+  if (body_ != nullptr) RefreshState();
 }
 
 void HydrodynamicsAction::AddEffectorImpl(std::unique_ptr<Effector> effector) {
@@ -98,6 +107,9 @@ void HydrodynamicsAction::ReadState() {
 }
 
 void HydrodynamicsAction::RefreshState() {
+  if (body_ == nullptr) {
+    throw std::logic_error("HydrodynamicsAction::RefreshState: the action has released its body");
+  }
   if (diagnostics_pending_) wrenches();  // they belong to the velocity the last substep ended with
   ReadState();  // mass and CG stay as the last substep (or the constructor) left them
   UpdateHydrostatics();
@@ -126,7 +138,7 @@ void HydrodynamicsAction::UpdateHydrostatics() {
 
 void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const double dt = double(bullet_dt);
-  if (!(dt > 0)) return;
+  if (!(dt > 0) || body_ == nullptr) return;
   diagnostics_pending_ = false;  // superseded: this substep overwrites what they were made of
 
   Substep& k = *substep_;
@@ -241,7 +253,7 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
 }
 
 void HydrodynamicsAction::debugDraw(btIDebugDraw* drawer) {
-  if (drawer == nullptr) return;
+  if (drawer == nullptr || body_ == nullptr) return;
   const VehicleState& s = state_;
   const WrenchBreakdown& w = wrenches();
   const Vector3 cg_W = s.PointWorld(s.center_of_gravity);

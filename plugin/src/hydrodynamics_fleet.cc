@@ -82,11 +82,8 @@ HydrodynamicsFleet::HydrodynamicsFleet(const VehicleModel& model, const Water& w
                                        InstructionSet instruction_set)
     : water_(water), impl_(std::make_unique<Impl>(model, water, instruction_set)) {}
 
-HydrodynamicsFleet::~HydrodynamicsFleet() {
-  for (const Impl::Vehicle& v : impl_->vehicles) {
-    internal::ReleaseBody(v.body, v.saved_flags, water_);
-  }
-}
+// The bodies and the water may be gone by now (any teardown order is allowed): touch none.
+HydrodynamicsFleet::~HydrodynamicsFleet() = default;
 
 int HydrodynamicsFleet::Add(btRigidBody* body) {
   Impl& f = *impl_;
@@ -116,10 +113,11 @@ int HydrodynamicsFleet::Add(btRigidBody* body) {
   return index;
 }
 
-void HydrodynamicsFleet::Remove(int vehicle) {
+btRigidBody* HydrodynamicsFleet::Remove(int vehicle) {
   Impl& f = *impl_;
   Impl::Vehicle& v = f.at(vehicle);
-  internal::ReleaseBody(v.body, v.saved_flags, water_);
+  btRigidBody* const body = v.body;
+  internal::ReleaseBody(body, v.saved_flags, water_);
   // The last vehicle moves to the freed index, its lanes with it.
   const int last = int(f.vehicles.size()) - 1;
   v = f.vehicles.back();
@@ -134,6 +132,7 @@ void HydrodynamicsFleet::Remove(int vehicle) {
   for (int i = 0; i < 3; ++i) to.current_S[i][a] = from.current_S[i][b];
   f.vehicles.pop_back();
   if (last % kLanes == 0) f.groups.pop_back();
+  return body;
 }
 
 int HydrodynamicsFleet::size() const { return int(impl_->vehicles.size()); }

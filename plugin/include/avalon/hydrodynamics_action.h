@@ -19,7 +19,14 @@
 // On construction the action takes over the body's dynamics: it sets the body's mass and inertia,
 // turns off Bullet's gravity for it (weight is applied here with the dry mass), Bullet's damping
 // (hydrodynamic damping replaces it), Bullet's gyroscopic term (C_RB replaces it) and deactivation
-// (a sleeping body would ignore the current). The destructor gives gravity back.
+// (a sleeping body would ignore the current).
+//
+// Lifetime: the action never owns the body, and its destructor never touches the body or the
+// water, so the action, the body, the water and the world may be destroyed in any order (the
+// action must be out of the world, world->removeAction, before the world next steps). To go on
+// simulating the body without the action, call Release() first: it gives the body back Bullet's
+// gravity and its flags, and detaches the action. A destroyed action that was not released leaves
+// the body as the last substep left it (no Bullet gravity, damping or sleeping).
 #pragma once
 
 #include <memory>
@@ -62,10 +69,12 @@ struct WrenchBreakdown {
 class HydrodynamicsAction : public btActionInterface {
  public:
   /// @param body a dynamic body whose origin is the vehicle's nominal CG (frames.h); not owned.
-  /// @param water must outlive the action.
+  /// @param water must outlive the action's last substep, RefreshState() or Release().
   /// Throws std::invalid_argument if the body is null or static, or the model is invalid.
   HydrodynamicsAction(btRigidBody* body, const VehicleModel& model, const Water& water,
                       const HydrodynamicsSettings& settings = {});
+  /// Touches neither the body nor the water (either may already be gone): Release() first to
+  /// keep simulating the body.
   ~HydrodynamicsAction() override;
   HydrodynamicsAction(const HydrodynamicsAction&) = delete;
   HydrodynamicsAction& operator=(const HydrodynamicsAction&) = delete;
@@ -93,6 +102,13 @@ class HydrodynamicsAction : public btActionInterface {
   void SetControl(ControlSlot slot, double value);
   double control(ControlSlot slot) const { return controls_[slot]; }
 
+  /// Hands the body back: its flags as they were before the action (world gravity, gyroscopic
+  /// term) and Bullet's gravity from the water; mass and inertia stay as the action set them
+  /// (Bullet's mass includes the absorbed added mass). Afterwards the action is detached: its
+  /// substeps do nothing, body() is nullptr and RefreshState() throws std::logic_error. Returns the
+  /// body, or nullptr if already released.
+  btRigidBody* Release();
+  /// The body, or nullptr after Release().
   btRigidBody* body() const { return body_; }
   const VehicleModel& model() const;
   const Water& water() const { return water_; }
@@ -112,6 +128,7 @@ class HydrodynamicsAction : public btActionInterface {
   /// Re-reads the body's pose and velocity into state() (after moving the body by hand). A
   /// velocity set by hand is a world-frame velocity: the first substep after it reads it once
   /// Bullet has already rotated the body, so the body-frame ν of that substep carries −ω×ν·dt.
+  /// Throws std::logic_error after Release().
   void RefreshState();
 
   // btActionInterface

@@ -18,6 +18,10 @@
 // control inputs (δr, δs, δb) and a wrench held until changed: a propeller's thrust, a
 // controller's output. A vehicle that needs more gets an action of its own in the same world.
 //
+// Lifetime: as HydrodynamicsAction's (hydrodynamics_action.h). The fleet never owns a body and
+// its destructor touches none, so bodies, fleet, water and world may go in any order; Remove()
+// hands a body back to go on simulating it without the fleet.
+//
 // Frames: W the Bullet world, S the SNAME body frame (x forward, y starboard, z down) about the
 // vehicle's reference point O, N the water's NED frame (frames.h).
 #pragma once
@@ -46,7 +50,8 @@ class HydrodynamicsFleet : public btActionInterface {
   /// @param water must outlive the fleet. Throws std::invalid_argument for an invalid model.
   HydrodynamicsFleet(const VehicleModel& model, const Water& water,
                      InstructionSet instruction_set = InstructionSet::kBest);
-  /// Gives every body back its gravity and flags, as ~HydrodynamicsAction does.
+  /// Touches neither the bodies nor the water (any may already be gone), as ~HydrodynamicsAction:
+  /// Remove() a vehicle first to keep simulating its body without the fleet.
   ~HydrodynamicsFleet() override;
   HydrodynamicsFleet(const HydrodynamicsFleet&) = delete;
   HydrodynamicsFleet& operator=(const HydrodynamicsFleet&) = delete;
@@ -56,8 +61,10 @@ class HydrodynamicsFleet : public btActionInterface {
   /// nominal CG (frames.h); it is not owned. Returns the vehicle's index. Throws
   /// std::invalid_argument if the body is null, static, or already in the fleet.
   int Add(btRigidBody* body);
-  /// Gives vehicle i's body back; the last vehicle takes index i.
-  void Remove(int vehicle);
+  /// Hands vehicle i's body back, as HydrodynamicsAction::Release() does (its flags and Bullet's
+  /// gravity), and returns it; the last vehicle takes index i. Throws std::out_of_range for no
+  /// such vehicle.
+  btRigidBody* Remove(int vehicle);
   int size() const;
   btRigidBody* body(int vehicle) const;
   const VehicleModel& model() const;

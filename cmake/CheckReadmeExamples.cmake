@@ -1,0 +1,26 @@
+# cmake -DSOURCE_DIR=<repo> -P CheckReadmeExamples.cmake
+# Fails unless README.md shows, verbatim, each region of tests/readme_example_test.cc marked
+# "// README <name> begins" ... "// README <name> ends": the README's code is the tested code.
+file(READ ${SOURCE_DIR}/README.md readme)
+file(READ ${SOURCE_DIR}/tests/readme_example_test.cc test)
+set(regions 0)
+foreach(name "example" "fleet example")
+  set(begin_marker "// README ${name} begins\n")
+  set(end_marker "// README ${name} ends\n")
+  string(FIND "${test}" "${begin_marker}" begin)
+  string(FIND "${test}" "${end_marker}" end)
+  if(begin EQUAL -1 OR end EQUAL -1)
+    message(FATAL_ERROR "tests/readme_example_test.cc: no region \"${name}\"")
+  endif()
+  string(LENGTH "${begin_marker}" marker_length)
+  math(EXPR begin "${begin} + ${marker_length}")
+  math(EXPR length "${end} - ${begin}")
+  string(SUBSTRING "${test}" ${begin} ${length} code)
+  string(FIND "${readme}" "```cpp\n${code}```\n" found)
+  if(found EQUAL -1)
+    message(FATAL_ERROR "README.md does not show the tested \"${name}\" region of "
+                        "tests/readme_example_test.cc verbatim: copy it into its ```cpp block")
+  endif()
+  math(EXPR regions "${regions} + 1")
+endforeach()
+message(STATUS "README.md shows the ${regions} tested examples verbatim")
