@@ -38,6 +38,7 @@ endfunction()
 if(AVALON_BUILD_TESTS)
   avalon_add_test(avalon_core_tests SOURCES
     added_mass_test.cc
+    bullet_range_test.cc
     coefficients_test.cc
     dsrv_convergence_test.cc
     frames_test.cc

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "avalon/added_mass.h"
+#include "internal/bullet_range.h"
 
 namespace avalon {
 namespace {
@@ -37,6 +38,13 @@ Matrix6 VehicleModel::AddedMassAtOrigin() const {
 void ValidateVehicleModel(const VehicleModel& model) {
   if (!(model.mass.mass > 0) || !std::isfinite(model.mass.mass))
     Invalid("mass.mass", "must be positive");
+  // Bullet holds the mass and its inverse, the inertia and its inverse: both must be numbers of
+  // the build in use (a float turns 1e300 kg into infinity, and the body into a static one).
+  const internal::MagnitudeRange invertible = internal::BulletInvertibleRange();
+  if (!invertible.Contains(model.mass.mass)) {
+    Invalid("mass.mass",
+            internal::OutsideBulletRange(model.mass.mass, invertible, "a mass", " kg"));
+  }
   if (!model.mass.center_of_gravity.allFinite())
     Invalid("mass.center_of_gravity", "must be finite");
   const Matrix3& I = model.mass.inertia;
@@ -46,6 +54,13 @@ void ValidateVehicleModel(const VehicleModel& model) {
   {
     Eigen::SelfAdjointEigenSolver<Matrix3> eig(I);
     if (!(eig.eigenvalues().minCoeff() > 0)) Invalid("mass.inertia", "must be positive definite");
+    for (int i = 0; i < 3; ++i) {
+      if (!invertible.Contains(eig.eigenvalues()[i])) {
+        Invalid("mass.inertia", "a principal moment of " +
+                                    internal::OutsideBulletRange(eig.eigenvalues()[i], invertible,
+                                                                 "a moment of inertia", " kg·m²"));
+      }
+    }
     // Triangle inequality of principal moments: a physical body has I1 + I2 >= I3.
     const Vector3 e = eig.eigenvalues();
     if (e[0] + e[1] < e[2] * (1 - 1e-6)) {
@@ -55,6 +70,13 @@ void ValidateVehicleModel(const VehicleModel& model) {
   if (!(model.hydrostatics.displaced_volume > 0) ||
       !std::isfinite(model.hydrostatics.displaced_volume)) {
     Invalid("hydrostatics.displaced_volume", "must be positive");
+  }
+  // The displaced water's mass ρ∇ carries the buoyancy as the mass carries the weight.
+  const double displaced_mass = model.reference_density * model.hydrostatics.displaced_volume;
+  if (!invertible.Contains(displaced_mass)) {
+    Invalid("hydrostatics.displaced_volume",
+            "the displaced water's mass " +
+                internal::OutsideBulletRange(displaced_mass, invertible, "a mass", " kg"));
   }
   if (!model.hydrostatics.center_of_buoyancy.allFinite())
     Invalid("hydrostatics.center_of_buoyancy", "must be finite");

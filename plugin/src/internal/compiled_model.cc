@@ -10,6 +10,7 @@
 #include "avalon/added_mass.h"
 #include "avalon/frames.h"
 #include "avalon/water.h"
+#include "internal/bullet_range.h"
 
 namespace avalon::internal {
 
@@ -248,7 +249,15 @@ double KineticEnergy(const SubstepConstants& c, const Vector6& nu, const Vector6
 int TakeOverBody(btRigidBody* body, double mass, const Vector3& inertia_B, const char* who) {
   if (body == nullptr) throw std::invalid_argument(std::string(who) + ": body is null");
   if (body->isStaticOrKinematicObject() || body->getInvMass() == 0) {
-    throw std::invalid_argument(std::string(who) + ": the body must be dynamic (mass > 0)");
+    throw std::invalid_argument(std::string(who) +
+                                ": the body must be dynamic: Bullet holds it as static or "
+                                "kinematic (a mass of 0 or infinity, or a kinematic flag)");
+  }
+  const MagnitudeRange invertible = BulletInvertibleRange();
+  if (!invertible.Contains(mass)) {
+    throw std::invalid_argument(std::string(who) + ": Bullet's mass for the body (the dry mass " +
+                                "and the added mass it absorbs), " +
+                                OutsideBulletRange(mass, invertible, "a mass", " kg"));
   }
   body->setMassProps(btScalar(mass), ToBullet(inertia_B));
   body->updateInertiaTensor();

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "internal/bullet_range.h"
+
 namespace avalon::internal {
 namespace {
 
@@ -126,6 +128,13 @@ double ConfigTable::NumberFrom(const toml::node& node, std::string_view field) c
   if (!std::isfinite(value)) {
     throw ConfigError(document_->source(), LineOfNode(node), std::string(field),
                       "must be a finite number (not nan or inf)");
+  }
+  // Every number of a file reaches Bullet one way or another: one it would hold as infinity is
+  // named here, not later as a symptom ("the body must be dynamic").
+  const MagnitudeRange range = BulletScalarRange();
+  if (!range.Contains(std::abs(value))) {
+    throw ConfigError(document_->source(), LineOfNode(node), std::string(field),
+                      OutsideBulletRange(value, {-range.max, range.max}, "any number"));
   }
   return value;
 }
