@@ -1,3 +1,7 @@
+# CMAKE_INSTALL_INCLUDEDIR and the other install folders, before any target reads them: read
+# before this, $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> would export no include folder.
+include(GNUInstallDirs)
+
 # avalon::avalon — the hydrodynamics library. Each subsystem folder under src/ adds its own sources
 # with target_sources(), so the folder layout is the library's architecture.
 add_library(avalon)
@@ -53,7 +57,6 @@ add_subdirectory(src/scenario)
 # DIS networking is its own library (it brings GeographicLib): avalon::dis.
 add_subdirectory(src/dis)
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS avalon EXPORT avalonTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
