@@ -21,3 +21,11 @@ if(AVALON_BUILD_TESTS)
            COMMAND avalon-make-assets --verify ${PROJECT_SOURCE_DIR}/assets/meshes)
   add_test(NAME asset_checks_reject_broken_meshes COMMAND avalon-make-assets --self-test)
 endif()
+
+# The soak (docs/reliability.md): not run in CI; an hour by default.
+#   nice avalon-soak --seconds 3600 > soak.txt
+find_package(CLI11 REQUIRED)
+add_executable(avalon-soak soak/soak_main.cc)
+target_link_libraries(avalon-soak PRIVATE avalon::avalon CLI11::CLI11)
+target_compile_definitions(avalon-soak PRIVATE AVALON_SOAK_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+avalon_set_warnings(avalon-soak)
