@@ -7,6 +7,7 @@ find_package(GeographicLib REQUIRED)
 add_library(avalon_dis
   dead_reckoning.cc
   entity_state_pdu.cc
+  fault_transport.cc
   geodesy.cc
   listener.cc
   player_ghost.cc

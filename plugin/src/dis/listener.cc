@@ -36,6 +36,13 @@ EulerAngles ZyxEuler(const Matrix3& R) {
   return e;
 }
 
+// DIS timestamps count 2^31 units per hour in bits 31..1 and wrap every hour: `next` is newer
+// than `last` when it is ahead by less than half an hour.
+bool IsNewer(std::uint32_t next, std::uint32_t last) {
+  const std::uint32_t ahead = ((next >> 1) - (last >> 1)) & 0x7FFFFFFFu;
+  return ahead != 0 && ahead < 0x40000000u;
+}
+
 }  // namespace
 
 DisListener::DisListener(const DisListenerSettings& settings, NoSocket)
@@ -60,7 +67,11 @@ std::uint16_t DisListener::local_port() const {
 
 void DisListener::Poll(double now) {
   if (!socket_.empty()) {
-    for (int i = 0; i < settings_.max_datagrams_per_poll; ++i) {
+    for (int i = 0;; ++i) {
+      if (i == settings_.max_datagrams_per_poll) {
+        ++statistics_.poll_limit_hits;
+        break;
+      }
       const std::ptrdiff_t n = socket_.front().Receive(buffer_.data(), buffer_.size());
       if (n < 0) break;
       if (std::size_t(n) > kDisMaxPduSize) {
@@ -114,6 +125,12 @@ void DisListener::Ingest(const std::uint8_t* data, std::size_t size, double now)
       ++statistics_.own;
       continue;
     }
+    if (!settings_.accepted_sites.empty() &&
+        std::find(settings_.accepted_sites.begin(), settings_.accepted_sites.end(),
+                  pdu_.entity_id.site) == settings_.accepted_sites.end()) {
+      ++statistics_.other_site;
+      continue;
+    }
     Apply(pdu_, now);
   }
 }
@@ -121,6 +138,15 @@ void DisListener::Ingest(const std::uint8_t* data, std::size_t size, double now)
 void DisListener::Apply(const EntityStatePdu& pdu, double now) {
   std::size_t index = 0;
   while (index < entities_.size() && entities_[index].id != pdu.entity_id) ++index;
+  // Only a newer PDU moves a Ghost; a deactivation may carry the last update's timestamp.
+  if (index < entities_.size()) {
+    const std::uint32_t last = entities_[index].timestamp;
+    const bool deactivation = (pdu.appearance & kAppearanceDeactivated) != 0;
+    if (deactivation ? IsNewer(last, pdu.timestamp) : !IsNewer(pdu.timestamp, last)) {
+      ++statistics_.stale;
+      return;
+    }
+  }
   if (pdu.appearance & kAppearanceDeactivated) {
     if (index < entities_.size()) {
       Remove(index);
@@ -146,6 +172,7 @@ void DisListener::Apply(const EntityStatePdu& pdu, double now) {
   e.appearance = pdu.appearance;
   e.algorithm = pdu.dead_reckoning_algorithm;
   e.last_update_time = now;
+  e.timestamp = pdu.timestamp;
   ++e.updates;
   ghosts_[index].Correct(now, DeadReckoningStateFromPdu(pdu));
   UpdateView(index, now);

@@ -33,6 +33,9 @@ struct DisListenerSettings {
   bool ignore_own = false;
   std::uint16_t own_site = 0;
   std::uint16_t own_application = 0;
+  /// When not empty, only PDUs whose entity ID names one of these sites are applied; the rest
+  /// (another site's traffic, or IDs spoofed to look like it) are counted in other_site.
+  std::vector<std::uint16_t> accepted_sites;
 };
 
 /// A remote entity as this station shows it, at the time of the last Poll or Refresh.
@@ -44,6 +47,7 @@ struct RemoteEntity {
   std::uint32_t appearance = 0;
   DeadReckoningAlgorithm algorithm = DeadReckoningAlgorithm::kStatic;
   double last_update_time = 0;             ///< when its last PDU arrived [s], the caller's clock
+  std::uint32_t timestamp = 0;             ///< raw DIS timestamp of that PDU (the sender's clock)
   std::uint64_t updates = 0;               ///< PDUs accepted for it
   Vector3 position_ned = Vector3::Zero();  ///< body origin [m] in this station's NED frame
   Matrix3 R_NS = Matrix3::Identity();      ///< body axes (x fwd, y stbd, z down) in NED
@@ -57,16 +61,21 @@ struct RemoteEntity {
 class DisListener {
  public:
   struct Statistics {
-    std::uint64_t datagrams = 0;        ///< received
-    std::uint64_t accepted = 0;         ///< Entity State PDUs applied to a Ghost
-    std::uint64_t malformed = 0;        ///< refused by the decoder (truncated, bad length, ...)
-    std::uint64_t implausible = 0;      ///< decoded, but non-finite or absurd values
-    std::uint64_t other_exercise = 0;   ///< exercise ID filter
+    std::uint64_t datagrams = 0;       ///< received
+    std::uint64_t accepted = 0;        ///< Entity State PDUs applied to a Ghost
+    std::uint64_t malformed = 0;       ///< refused by the decoder (truncated, bad length, ...)
+    std::uint64_t implausible = 0;     ///< decoded, but non-finite or absurd values
+    std::uint64_t other_exercise = 0;  ///< exercise ID filter
+    std::uint64_t other_site = 0;      ///< site filter (accepted_sites)
+    std::uint64_t stale = 0;  ///< duplicated, or older than the entity's last PDU (reordered)
     std::uint64_t other_pdu_types = 0;  ///< valid PDUs that are not Entity State
     std::uint64_t own = 0;              ///< from this node's own site and application
     std::uint64_t over_capacity = 0;    ///< new entities beyond max_entities
     std::uint64_t timed_out = 0;        ///< Ghosts dropped for silence
     std::uint64_t deactivated = 0;      ///< Ghosts dropped on a deactivated PDU
+    /// Polls that stopped at max_datagrams_per_poll: datagrams were left waiting, and under a
+    /// sustained flood the kernel drops what overflows the socket's receive buffer.
+    std::uint64_t poll_limit_hits = 0;
   };
 
   /// Throws ConfigError for bad settings and std::system_error when the socket cannot be opened.
@@ -77,7 +86,9 @@ class DisListener {
   /// Reads every pending datagram (at most max_datagrams_per_poll), then Refresh(now). now is
   /// this station's clock [s], the same clock for every call. Never waits, throws or allocates.
   void Poll(double now);
-  /// Applies one datagram (which may bundle several PDUs) received at now [s].
+  /// Applies one datagram (which may bundle several PDUs) received at now [s]. An Entity State
+  /// PDU whose timestamp is not newer than the last one applied to its entity (a duplicate, or
+  /// one overtaken on the way) is not applied, so a Ghost never goes back in time (docs/dis.md).
   void Ingest(const std::uint8_t* data, std::size_t size, double now);
   /// Drops timed-out Ghosts and recomputes every entity's displayed pose at now [s].
   void Refresh(double now);
