@@ -16,6 +16,9 @@ const DisListenerSettings& Checked(const DisListenerSettings& settings) {
   if (settings.max_datagrams_per_poll < 1) {
     throw ConfigError(kWhere, 0, "max_datagrams_per_poll", "must be >= 1");
   }
+  if (!(settings.max_jitter >= 0) || !std::isfinite(settings.max_jitter)) {
+    throw ConfigError(kWhere, 0, "max_jitter", "must be finite and >= 0");
+  }
   Ghost check(settings.ghost);  // throws for a bad timeout or blend time
   (void)check;
   return settings;
@@ -49,6 +52,7 @@ DisListener::DisListener(const DisListenerSettings& settings, NoSocket)
     : settings_(Checked(settings)), frame_(settings.origin) {
   entities_.reserve(std::size_t(settings.max_entities));
   ghosts_.reserve(std::size_t(settings.max_entities));
+  lag_floor_.reserve(std::size_t(settings.max_entities));
 }
 
 DisListener::DisListener(const DisListenerSettings& settings) : DisListener(settings, NoSocket{}) {
@@ -162,8 +166,20 @@ void DisListener::Apply(const EntityStatePdu& pdu, double now) {
     }
     entities_.emplace_back();  // within the reserved capacity: no allocation
     ghosts_.emplace_back(settings_.ghost);
+    lag_floor_.push_back(now - DisTimestampSeconds(pdu.timestamp));
     entities_.back().id = pdu.entity_id;
   }
+  // The sender's relative timestamps and this station's clock differ by an unknown offset, but
+  // the offset is the same for every PDU of one sender: the least (arrival − timestamp) is the
+  // quickest trip, and a PDU that arrives later than that (held in a queue, overtaken) describes
+  // the entity that much earlier. Timestamps wrap every hour: the lag is taken within half an
+  // hour of the floor.
+  double& floor = lag_floor_[index];
+  const double lag =
+      floor + std::remainder(now - DisTimestampSeconds(pdu.timestamp) - floor, 3600.0);
+  // A lag past the floor by more than max_jitter is taken as the sender's clock stepping.
+  if (lag < floor || lag > floor + settings_.max_jitter) floor = lag;
+  const double age = settings_.compensate_jitter ? lag - floor : 0.0;
   RemoteEntity& e = entities_[index];
   e.type = pdu.entity_type;
   e.marking.fill('\0');
@@ -174,7 +190,7 @@ void DisListener::Apply(const EntityStatePdu& pdu, double now) {
   e.last_update_time = now;
   e.timestamp = pdu.timestamp;
   ++e.updates;
-  ghosts_[index].Correct(now, DeadReckoningStateFromPdu(pdu));
+  ghosts_[index].Correct(now, DeadReckoningStateFromPdu(pdu), age);
   UpdateView(index, now);
   ++statistics_.accepted;
 }
@@ -194,6 +210,7 @@ void DisListener::UpdateView(std::size_t index, double now) {
 void DisListener::Remove(std::size_t index) {
   entities_.erase(entities_.begin() + std::ptrdiff_t(index));
   ghosts_.erase(ghosts_.begin() + std::ptrdiff_t(index));
+  lag_floor_.erase(lag_floor_.begin() + std::ptrdiff_t(index));
 }
 
 void DisListener::Refresh(double now) {

@@ -75,7 +75,7 @@ Ghost::Ghost(const GhostSettings& settings) : settings_(settings) {
 }
 
 DeadReckonedPose Ghost::RawPose(double time) const {
-  return DeadReckon(state_, time - last_update_time_);
+  return DeadReckon(state_, time - state_time_);
 }
 
 DeadReckonedPose Ghost::Pose(double time) const {
@@ -89,19 +89,21 @@ DeadReckonedPose Ghost::Pose(double time) const {
   return pose;
 }
 
-void Ghost::Correct(double time, const DeadReckoningState& state) {
+void Ghost::Correct(double time, const DeadReckoningState& state, double age) {
+  if (!std::isfinite(age) || age < 0) age = 0;
   if (!has_state_ || settings_.blend_time <= 0) {
     offset_E_.setZero();
     offset_rotation_.setIdentity();
   } else {
     // Start the new track from where the display is now, so the entity never jumps.
     const DeadReckonedPose shown = Pose(time);
-    const DeadReckonedPose next = DeadReckon(state, 0);
+    const DeadReckonedPose next = DeadReckon(state, age);
     offset_E_ = shown.location_E - next.location_E;
     offset_rotation_ = Eigen::Quaterniond(shown.R_ES * next.R_ES.transpose()).normalized();
   }
   state_ = state;
   last_update_time_ = time;
+  state_time_ = time - age;
   has_state_ = true;
 }
 

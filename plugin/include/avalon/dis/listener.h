@@ -33,6 +33,11 @@ struct DisListenerSettings {
   bool ignore_own = false;
   std::uint16_t own_site = 0;
   std::uint16_t own_application = 0;
+  /// Dead-reckon a PDU that took longer on the way than its sender's quickest from its timestamp,
+  /// up to max_jitter [s] (docs/dis.md, "Network faults"). This assumes the sender's clock runs
+  /// at the rate of this station's (DIS is real time); turn it off for a sender that does not.
+  bool compensate_jitter = true;
+  double max_jitter = 2.0;
   /// When not empty, only PDUs whose entity ID names one of these sites are applied; the rest
   /// (another site's traffic, or IDs spoofed to look like it) are counted in other_site.
   std::vector<std::uint16_t> accepted_sites;
@@ -88,7 +93,9 @@ class DisListener {
   void Poll(double now);
   /// Applies one datagram (which may bundle several PDUs) received at now [s]. An Entity State
   /// PDU whose timestamp is not newer than the last one applied to its entity (a duplicate, or
-  /// one overtaken on the way) is not applied, so a Ghost never goes back in time (docs/dis.md).
+  /// one overtaken on the way) is not applied, and one that took longer on the way than the
+  /// entity's quickest is dead-reckoned from its timestamp, so a Ghost never goes back in time
+  /// (docs/dis.md, "Network faults").
   void Ingest(const std::uint8_t* data, std::size_t size, double now);
   /// Drops timed-out Ghosts and recomputes every entity's displayed pose at now [s].
   void Refresh(double now);
@@ -115,6 +122,9 @@ class DisListener {
   std::vector<UdpSocket> socket_;  // zero or one
   std::vector<RemoteEntity> entities_;
   std::vector<Ghost> ghosts_;  // parallel to entities_
+  // Parallel to entities_: the least (arrival − timestamp) seen [s], the sender's clock offset
+  // plus the quickest latency; a PDU that arrives later than that is that much older.
+  std::vector<double> lag_floor_;
   std::array<std::uint8_t, kDisMaxPduSize + 1> buffer_{};
   EntityStatePdu pdu_;  // decode target, reused
   Statistics statistics_;

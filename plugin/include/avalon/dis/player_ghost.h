@@ -75,9 +75,11 @@ class Ghost {
   /// Throws ConfigError (file "ghost settings") for a non-positive timeout or negative blend.
   explicit Ghost(const GhostSettings& settings = {});
 
-  /// A new update arrived at time [s]. The displayed pose continues from where it was and
-  /// converges on the new dead-reckoned track over blend_time.
-  void Correct(double time, const DeadReckoningState& state);
+  /// A new update arrived at time [s], describing the entity `age` seconds earlier (>= 0: how
+  /// much later than the sender's earlier updates it travelled, see DisListener). The displayed
+  /// pose continues from where it was and converges on the new dead-reckoned track over
+  /// blend_time.
+  void Correct(double time, const DeadReckoningState& state, double age = 0);
   /// The pose to display at time [s] (dead reckoning plus the fading correction offset).
   DeadReckonedPose Pose(double time) const;
   /// The pure dead-reckoned pose from the last update, with no blending.
@@ -87,6 +89,8 @@ class Ghost {
     return !has_state_ || time - last_update_time_ > settings_.timeout;
   }
   double last_update_time() const { return last_update_time_; }
+  /// The time the present state describes, on the same clock: last_update_time() − its age [s].
+  double state_time() const { return state_time_; }
   bool has_state() const { return has_state_; }
   const DeadReckoningState& state() const { return state_; }
 
@@ -94,6 +98,7 @@ class Ghost {
   GhostSettings settings_;
   DeadReckoningState state_;
   double last_update_time_ = 0;
+  double state_time_ = 0;
   bool has_state_ = false;
   // Correction offset at last_update_time_: displayed − new dead reckoning.
   Vector3 offset_E_ = Vector3::Zero();
