@@ -16,6 +16,9 @@ const DisListenerSettings& Checked(const DisListenerSettings& settings) {
   if (settings.max_datagrams_per_poll < 1) {
     throw ConfigError(kWhere, 0, "max_datagrams_per_poll", "must be >= 1");
   }
+  if (!(settings.max_jitter >= 0) || !std::isfinite(settings.max_jitter)) {
+    throw ConfigError(kWhere, 0, "max_jitter", "must be finite and >= 0");
+  }
   Ghost check(settings.ghost);  // throws for a bad timeout or blend time
   (void)check;
   return settings;
@@ -36,12 +39,20 @@ EulerAngles ZyxEuler(const Matrix3& R) {
   return e;
 }
 
+// DIS timestamps count 2^31 units per hour in bits 31..1 and wrap every hour: `next` is newer
+// than `last` when it is ahead by less than half an hour.
+bool IsNewer(std::uint32_t next, std::uint32_t last) {
+  const std::uint32_t ahead = ((next >> 1) - (last >> 1)) & 0x7FFFFFFFu;
+  return ahead != 0 && ahead < 0x40000000u;
+}
+
 }  // namespace
 
 DisListener::DisListener(const DisListenerSettings& settings, NoSocket)
     : settings_(Checked(settings)), frame_(settings.origin) {
   entities_.reserve(std::size_t(settings.max_entities));
   ghosts_.reserve(std::size_t(settings.max_entities));
+  lag_floor_.reserve(std::size_t(settings.max_entities));
 }
 
 DisListener::DisListener(const DisListenerSettings& settings) : DisListener(settings, NoSocket{}) {
@@ -60,7 +71,11 @@ std::uint16_t DisListener::local_port() const {
 
 void DisListener::Poll(double now) {
   if (!socket_.empty()) {
-    for (int i = 0; i < settings_.max_datagrams_per_poll; ++i) {
+    for (int i = 0;; ++i) {
+      if (i == settings_.max_datagrams_per_poll) {
+        ++statistics_.poll_limit_hits;
+        break;
+      }
       const std::ptrdiff_t n = socket_.front().Receive(buffer_.data(), buffer_.size());
       if (n < 0) break;
       if (std::size_t(n) > kDisMaxPduSize) {
@@ -114,6 +129,12 @@ void DisListener::Ingest(const std::uint8_t* data, std::size_t size, double now)
       ++statistics_.own;
       continue;
     }
+    if (!settings_.accepted_sites.empty() &&
+        std::find(settings_.accepted_sites.begin(), settings_.accepted_sites.end(),
+                  pdu_.entity_id.site) == settings_.accepted_sites.end()) {
+      ++statistics_.other_site;
+      continue;
+    }
     Apply(pdu_, now);
   }
 }
@@ -121,6 +142,15 @@ void DisListener::Ingest(const std::uint8_t* data, std::size_t size, double now)
 void DisListener::Apply(const EntityStatePdu& pdu, double now) {
   std::size_t index = 0;
   while (index < entities_.size() && entities_[index].id != pdu.entity_id) ++index;
+  // Only a newer PDU moves a Ghost; a deactivation may carry the last update's timestamp.
+  if (index < entities_.size()) {
+    const std::uint32_t last = entities_[index].timestamp;
+    const bool deactivation = (pdu.appearance & kAppearanceDeactivated) != 0;
+    if (deactivation ? IsNewer(last, pdu.timestamp) : !IsNewer(pdu.timestamp, last)) {
+      ++statistics_.stale;
+      return;
+    }
+  }
   if (pdu.appearance & kAppearanceDeactivated) {
     if (index < entities_.size()) {
       Remove(index);
@@ -136,8 +166,20 @@ void DisListener::Apply(const EntityStatePdu& pdu, double now) {
     }
     entities_.emplace_back();  // within the reserved capacity: no allocation
     ghosts_.emplace_back(settings_.ghost);
+    lag_floor_.push_back(now - DisTimestampSeconds(pdu.timestamp));
     entities_.back().id = pdu.entity_id;
   }
+  // The sender's relative timestamps and this station's clock differ by an unknown offset, but
+  // the offset is the same for every PDU of one sender: the least (arrival − timestamp) is the
+  // quickest trip, and a PDU that arrives later than that (held in a queue, overtaken) describes
+  // the entity that much earlier. Timestamps wrap every hour: the lag is taken within half an
+  // hour of the floor.
+  double& floor = lag_floor_[index];
+  const double lag =
+      floor + std::remainder(now - DisTimestampSeconds(pdu.timestamp) - floor, 3600.0);
+  // A lag past the floor by more than max_jitter is taken as the sender's clock stepping.
+  if (lag < floor || lag > floor + settings_.max_jitter) floor = lag;
+  const double age = settings_.compensate_jitter ? lag - floor : 0.0;
   RemoteEntity& e = entities_[index];
   e.type = pdu.entity_type;
   e.marking.fill('\0');
@@ -146,8 +188,9 @@ void DisListener::Apply(const EntityStatePdu& pdu, double now) {
   e.appearance = pdu.appearance;
   e.algorithm = pdu.dead_reckoning_algorithm;
   e.last_update_time = now;
+  e.timestamp = pdu.timestamp;
   ++e.updates;
-  ghosts_[index].Correct(now, DeadReckoningStateFromPdu(pdu));
+  ghosts_[index].Correct(now, DeadReckoningStateFromPdu(pdu), age);
   UpdateView(index, now);
   ++statistics_.accepted;
 }
@@ -167,6 +210,7 @@ void DisListener::UpdateView(std::size_t index, double now) {
 void DisListener::Remove(std::size_t index) {
   entities_.erase(entities_.begin() + std::ptrdiff_t(index));
   ghosts_.erase(ghosts_.begin() + std::ptrdiff_t(index));
+  lag_floor_.erase(lag_floor_.begin() + std::ptrdiff_t(index));
 }
 
 void DisListener::Refresh(double now) {
