@@ -14,8 +14,12 @@ avalon_set_warnings(avalon_sweep)
 
 add_executable(avalon-sweep sweep_main.cc)
 target_link_libraries(avalon-sweep PRIVATE avalon_sweep CLI11::CLI11)
+# The plot needs Debian's python3-matplotlib: prefer Debian's interpreter to one earlier on PATH.
+find_program(AVALON_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(AVALON_PYTHON3 NAMES python3)
 target_compile_definitions(avalon-sweep PRIVATE
-  AVALON_SWEEP_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/sweep_envelope.py")
+  AVALON_SWEEP_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/sweep_envelope.py"
+  AVALON_PYTHON3="${AVALON_PYTHON3}")
 # MPI is optional: without it avalon-sweep runs on the local cores only (the CI installs it).
 if(MPI_CXX_FOUND)
   target_sources(avalon-sweep PRIVATE mpi_driver.cc)

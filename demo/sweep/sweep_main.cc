@@ -164,7 +164,9 @@ int Plot(const avalon::sweep::Sweep& sweep, const std::filesystem::path& out_dir
     for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
   };
-  const std::string command = "python3 " + quote(script) + " " +
+  const char* python_env = std::getenv("AVALON_PYTHON3");
+  const std::string python = python_env ? python_env : AVALON_PYTHON3;
+  const std::string command = quote(python) + " " + quote(script) + " " +
                               quote((out_dir / "results.csv").string()) + " --x " + quote(x) +
                               " --y " + quote(y) + " --title " + quote(sweep.name) + " --out " +
                               quote((out_dir / "envelope.png").string());

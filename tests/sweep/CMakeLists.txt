@@ -5,7 +5,7 @@ avalon_add_test(avalon_sweep_file_tests SOURCES sweep_file_test.cc LIBS avalon_s
 avalon_add_test(avalon_sweep_run_tests SOURCES sweep_run_test.cc LIBS SQLite::SQLite3)
 add_dependencies(avalon_sweep_run_tests avalon-sweep)
 target_compile_definitions(avalon_sweep_run_tests PRIVATE
-  AVALON_SWEEP_EXE="$<TARGET_FILE:avalon-sweep>")
+  AVALON_SWEEP_EXE="$<TARGET_FILE:avalon-sweep>" AVALON_PYTHON3="${AVALON_PYTHON3}")
 if(AVALON_MPIEXEC)
   target_compile_definitions(avalon_sweep_run_tests PRIVATE AVALON_MPIRUN="${AVALON_MPIEXEC}")
 endif()

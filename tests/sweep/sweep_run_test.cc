@@ -225,4 +225,30 @@ TEST(SweepRun, ADatabaseOfAnotherSweepIsRefused) {
   EXPECT_EQ(RowCount(out / "results.db"), 1);
 }
 
+TEST(SweepRun, TheEnvelopePlotShowsTheTablesSuccessRegion) {
+  if (Wait(Spawn({AVALON_PYTHON3, "-c", "import matplotlib"}, FreshDir("matplotlib") / "log")) !=
+      0) {
+    GTEST_SKIP() << AVALON_PYTHON3 << " has no matplotlib (Debian: python3-matplotlib)";
+  }
+  const fs::path out = FreshDir("plot");
+  ASSERT_EQ(Wait(Spawn({AVALON_SWEEP_EXE, kSweep, "--out", out.string()}, out / "log.txt")), 0)
+      << Read(out / "log.txt");
+  ASSERT_TRUE(fs::exists(out / "envelope.png")) << Read(out / "log.txt");
+  EXPECT_GT(fs::file_size(out / "envelope.png"), 10000u);
+  // Every point's pixel has its class's colour, and its class is the table's.
+  const int status =
+      Wait(Spawn({AVALON_PYTHON3, std::string(AVALON_SOURCE_DIR) + "/tests/sweep/check_envelope.py",
+                  (out / "results.csv").string(), (out / "envelope.png").string(),
+                  "dsrv.position_ned[1]", "dsrv.velocity[2]"},
+                 out / "check.txt"));
+  EXPECT_EQ(status, 0) << Read(out / "check.txt");
+  // The success region has as many points as the table has passed runs (one run a point here).
+  const std::string passed =
+      Query(out / "results.db", "SELECT COUNT(*) FROM results WHERE passed = 1")[0];
+  EXPECT_NE(passed, "0");
+  EXPECT_NE(Read(out / "check.txt").find("20 points, " + passed + " in the success region"),
+            std::string::npos)
+      << Read(out / "check.txt");
+}
+
 }  // namespace
