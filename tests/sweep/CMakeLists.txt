@@ -9,3 +9,12 @@ target_compile_definitions(avalon_sweep_run_tests PRIVATE
 if(AVALON_MPIEXEC)
   target_compile_definitions(avalon_sweep_run_tests PRIVATE AVALON_MPIRUN="${AVALON_MPIEXEC}")
 endif()
+
+# Throughput against the number of workers (runs/min): run it from a Release build on an idle
+# machine.
+avalon_add_benchmark(avalon_sweep_benchmark ${PROJECT_SOURCE_DIR}/tests/benchmarks/sweep_benchmark.cc)
+if(TARGET avalon_sweep_benchmark)
+  add_dependencies(avalon_sweep_benchmark avalon-sweep)
+  target_compile_definitions(avalon_sweep_benchmark PRIVATE
+    AVALON_SWEEP_EXE="$<TARGET_FILE:avalon-sweep>")
+endif()
