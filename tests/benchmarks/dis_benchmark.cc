@@ -96,7 +96,7 @@ void BM_ListenerFrame(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_ListenerFrame)->Arg(2)->Arg(100);
+BENCHMARK(BM_ListenerFrame)->Arg(2)->Arg(100)->Arg(1000);  // 1000: under 33 ms keeps 30 fps
 
 }  // namespace
 }  // namespace avalon

@@ -66,6 +66,19 @@ if(TARGET avalon_dis_benchmark)
   target_link_libraries(avalon_dis_benchmark PRIVATE avalon::dis)
 endif()
 
+# A thousand-vehicle fleet published over DIS (tests and benchmark): multicast between two
+# processes on loopback, and the PDU rate and bandwidth with dead reckoning against every frame.
+add_library(avalon_dis_fleet_scene STATIC fleet_scene.cc)
+target_link_libraries(avalon_dis_fleet_scene PUBLIC avalon_test_support avalon::dis)
+target_include_directories(avalon_dis_fleet_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+avalon_set_warnings(avalon_dis_fleet_scene)
+avalon_add_test(avalon_dis_multicast_tests SOURCES multicast_test.cc LIBS avalon_dis_fleet_scene)
+avalon_add_benchmark(avalon_dis_fleet_benchmark
+  ${CMAKE_CURRENT_SOURCE_DIR}/../benchmarks/dis_fleet_benchmark.cc)
+if(TARGET avalon_dis_fleet_benchmark)
+  target_link_libraries(avalon_dis_fleet_benchmark PRIVATE avalon_dis_fleet_scene)
+endif()
+
 # The Player/Ghost loop on a vehicle simulated by the hydrodynamics action (tests/support world).
 avalon_add_test(avalon_dis_vehicle_tests SOURCES simulated_vehicle_test.cc docking_run_test.cc
   LIBS avalon::dis)
