@@ -111,6 +111,26 @@ std::vector<pid_t> Children(pid_t pid) {
   return children;
 }
 
+std::string CommandOf(pid_t pid) {
+  std::string text = Read("/proc/" + std::to_string(pid) + "/cmdline");
+  return text.substr(0, text.find('\0'));
+}
+
+// A run's child under mpirun: an avalon-sweep process whose parent is an avalon-sweep rank.
+pid_t RunChildUnder(pid_t root) {
+  std::vector<pid_t> queue = {root};
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    for (pid_t child : Children(queue[i])) {
+      if (i > 0 && CommandOf(child) == AVALON_SWEEP_EXE &&
+          CommandOf(queue[i]) == AVALON_SWEEP_EXE) {
+        return child;
+      }
+      queue.push_back(child);
+    }
+  }
+  return -1;
+}
+
 // The table of the sweep on one worker, computed once per test program.
 const std::string& Reference() {
   static const std::string table = [] {
@@ -150,6 +170,31 @@ TEST(SweepRun, MpirunWithThreeRanksGivesTheSameRows) {
   const std::string log = Read(out / "log.txt");
   EXPECT_NE(log.find("on 2 MPI workers"), std::string::npos) << log;
   EXPECT_EQ(Read(out / "results.csv"), one);
+#endif
+}
+
+TEST(SweepRun, UnderMpirunAKilledWorkerLosesOnlyItsRunWhichIsRetried) {
+#ifndef AVALON_MPIRUN
+  GTEST_SKIP() << "avalon-sweep was built without MPI";
+#else
+  const std::string& one = Reference();
+  const fs::path out = FreshDir("mpi_killed_worker");
+  const pid_t pid =
+      Spawn({AVALON_MPIRUN, "-np", "3", "--oversubscribe", AVALON_SWEEP_EXE, kSweep, "--out",
+             out.string(), "--no-plot"},
+            out / "log.txt", {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"});
+  bool killed = false;
+  for (int i = 0; i < 3000 && !killed; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (RowCount(out / "results.db") < 3) continue;
+    const pid_t child = RunChildUnder(pid);
+    if (child > 0) killed = kill(child, SIGKILL) == 0;
+  }
+  ASSERT_TRUE(killed) << Read(out / "log.txt");
+  ASSERT_EQ(Wait(pid), 0) << Read(out / "log.txt");
+  EXPECT_NE(Read(out / "log.txt").find("killed by signal 9; retrying"), std::string::npos);
+  EXPECT_EQ(Read(out / "results.csv"), one);
+  EXPECT_EQ(Query(out / "results.db", "SELECT run FROM attempts WHERE completed = 0").size(), 1u);
 #endif
 }
 
