@@ -1,20 +1,34 @@
-// A one-line progress bar for the headless run, redrawn in place on a terminal stream.
+// A one-line progress bar for the headless run: redrawn in place on a terminal, a plain line every
+// 10 % into a log.
 #pragma once
 
+#include <cstdio>
 #include <ostream>
 #include <string>
 
 namespace avalon {
+
+/// How the bar is written.
+enum class ProgressStyle {
+  kTerminal,    ///< one line redrawn in place with a carriage return at each new percent
+  kPlainLines,  ///< a full line (ending in a newline) at every 10 %, for logs and pipes
+};
+
+/// kTerminal if the C stream (e.g. stderr) is a terminal, kPlainLines otherwise.
+ProgressStyle ProgressStyleFor(std::FILE* stream);
 
 class ProgressBar {
  public:
   /// @param total the amount of work at 100 % (e.g. simulated seconds), > 0.
   /// @param out where to draw (std::cerr for the demo).
   /// @param width characters of bar between the brackets.
-  ProgressBar(double total, std::ostream& out, int width = 40);
+  /// @param style in place on a terminal, or plain lines into a log (ProgressStyleFor(stderr)).
+  ProgressBar(double total, std::ostream& out, int width = 40,
+              ProgressStyle style = ProgressStyle::kTerminal);
 
   /// Redraws for done units of work (clamped to [0, total]) and elapsed wall time [s]; returns the
-  /// line drawn. Draws only when the shown percentage changes, so it is cheap to call each frame.
+  /// line drawn. Draws only when the shown percentage changes (kTerminal) or passes a multiple of
+  /// 10 % (kPlainLines), so it is cheap to call each frame.
   std::string Update(double done, double elapsed);
   /// Draws 100 % and ends the line.
   void Finish(double elapsed);
@@ -27,6 +41,7 @@ class ProgressBar {
   double total_;
   std::ostream& out_;
   int width_;
+  ProgressStyle style_;
   int last_percent_ = -1;
   bool finished_ = false;
 };
