@@ -73,7 +73,7 @@ file(STRINGS "${OUT}/telemetry.csv" rows)
 list(LENGTH rows row_count)
 list(GET rows 0 header)
 # One row every 0.1 s from t = 0 to 3 s, plus the header.
-if(NOT header MATCHES "^time,phase," OR row_count LESS 31)
+if(NOT header MATCHES "^time_s,phase,guidance,stage,north_m,east_m,depth_m,roll_deg,pitch_deg," OR row_count LESS 31)
   message(FATAL_ERROR "telemetry.csv: header '${header}', ${row_count} lines (want >= 31)")
 endif()
 list(GET rows -1 last_row)

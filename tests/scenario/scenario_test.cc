@@ -3,9 +3,11 @@
 // the summaries directly, so a change to a criterion in a file cannot hide a regression.
 #include "avalon/scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -238,6 +240,53 @@ TEST(DockingScenario, SameScenarioTwiceGivesBitIdenticalTelemetry) {
   RunScenario("hard_landing.toml", &second);
   EXPECT_GT(first.size(), 1000u);
   EXPECT_TRUE(first == second);
+}
+
+TEST(DockingScenario, TelemetryColumnsNameTheirUnits) {
+  // The header names each column's unit, and the values are in it: the last row's depth and
+  // pitch are the runner's NED depth and its pitch converted to degrees.
+  Scenario scenario = LoadScenario(kScenarios + "aligned_approach.toml");
+  scenario.duration = 2.0;
+  scenario.telemetry_interval = 0;  // every substep, so the last row is the final state
+  ScenarioRunner runner(scenario);
+  std::ostringstream csv;
+  runner.SetTelemetry(&csv);
+  runner.Run();
+  std::istringstream in(csv.str());
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line)) last = line;
+  auto split = [](const std::string& text) {
+    std::vector<std::string> fields;
+    std::stringstream ss(text);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    return fields;
+  };
+  const std::vector<std::string> names = split(header), values = split(last);
+  ASSERT_EQ(names.size(), values.size());
+  const std::vector<std::string> units = {"_s",  "_m", "_deg", "_m_s", "_rad_s", "_kg",
+                                          "_Pa", "_N", "_N_s", "_m3",  "_m3_s",  "_N_m"};
+  for (const std::string& name : names) {
+    if (name == "phase" || name == "guidance" || name == "stage" || name == "rim_contacts" ||
+        name.rfind("f_", 0) == 0 || name.rfind("trim_", 0) == 0) {
+      continue;  // names, counts and fractions
+    }
+    const bool has_unit = std::any_of(units.begin(), units.end(), [&](const std::string& u) {
+      return name.size() > u.size() && name.compare(name.size() - u.size(), u.size(), u) == 0;
+    });
+    EXPECT_TRUE(has_unit) << "column '" << name << "' does not name its unit";
+  }
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(at, names.end()) << name;
+    return at == names.end() ? NAN : std::stod(values[std::size_t(at - names.begin())]);
+  };
+  EXPECT_EQ(names.front(), "time_s");
+  EXPECT_DOUBLE_EQ(column("time_s"), runner.time());
+  EXPECT_DOUBLE_EQ(column("depth_m"), runner.dsrv_state().position_ned.z());
+  EXPECT_NEAR(column("pitch_deg"), runner.dsrv_state().attitude().pitch * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(column("yaw_deg"), runner.dsrv_state().attitude().yaw * 180.0 / M_PI, 1e-9);
+  EXPECT_GT(column("depth_m"), 10.0);  // metres below the surface, not kilometres or a fraction
 }
 
 TEST(DockingScenario, MovingSubmarineFollowsTheThesisModel) {

@@ -579,10 +579,14 @@ void ScenarioRunner::Advance(double until) {
 
 void ScenarioRunner::WriteTelemetryHeader() {
   std::ostream& o = *telemetry_;
-  o << "time,phase,guidance,stage,north,east,down,roll,pitch,yaw,u,v,w,p,q,r,u_r,v_r,w_r,"
-       "mass,sub_north,sub_east,sub_down,sub_yaw,sub_speed,rim_height,tilt,offset,"
-       "rim_contacts,rim_impulse,skirt_water,skirt_dp,hold_down,leak,clearance,"
-       "tau_x,tau_y,tau_z,tau_k,tau_m,tau_n";
+  // Every column names its unit: SI, except the attitude angles in degrees (as people read them;
+  // the rates stay rad/s). NED position from the mean free surface, so down is the depth. f_* and
+  // trim_* are fractions, -1..1 of full thrust and 0..1 of the trim water forward.
+  o << "time_s,phase,guidance,stage,north_m,east_m,depth_m,roll_deg,pitch_deg,yaw_deg,"
+       "u_m_s,v_m_s,w_m_s,p_rad_s,q_rad_s,r_rad_s,u_r_m_s,v_r_m_s,w_r_m_s,"
+       "mass_kg,sub_north_m,sub_east_m,sub_depth_m,sub_yaw_deg,sub_speed_m_s,rim_height_m,"
+       "tilt_deg,offset_m,rim_contacts,rim_impulse_N_s,skirt_water_m3,skirt_dp_Pa,hold_down_N,"
+       "leak_m3_s,clearance_m,tau_x_N,tau_y_N,tau_z_N,tau_k_N_m,tau_m_N_m,tau_n_N_m";
   for (const std::string& name : channel_names_) o << ",f_" << name;
   for (const TrimSystem* t : impl_->trims) o << ",trim_" << t->name();
   o << "\n";
@@ -603,17 +607,17 @@ void ScenarioRunner::WriteTelemetryRow() {
                      MatingPhaseName(mating_->phase()).data(),
                      GuidanceModeName(autopilot_->mode()).data(), autopilot_->landing_stage());
   for (int i = 0; i < 3; ++i) put(s.position_ned(i));
-  put(s.attitude().roll);
-  put(s.attitude().pitch);
-  put(s.attitude().yaw);
+  put(s.attitude().roll * kRadToDeg);
+  put(s.attitude().pitch * kRadToDeg);
+  put(s.attitude().yaw * kRadToDeg);
   for (int i = 0; i < 6; ++i) put(s.nu(i));
   for (int i = 0; i < 3; ++i) put(s.nu_r(i));
   put(s.mass);
   for (int i = 0; i < 3; ++i) put(sub_ned(i));
-  put(sub.attitude.yaw);
+  put(sub.attitude.yaw * kRadToDeg);
   put(sub.speed);
   put(mating_->rim_height());
-  put(mating_->tilt());
+  put(mating_->tilt() * kRadToDeg);
   put(mating_->offset());
   put(impl_->rim_contacts);
   put(impl_->rim_impulse);
