@@ -1,11 +1,13 @@
 // avalon-sim: runs one scenario file headless (no rendering) and reports the outcome.
 //
 //   avalon-sim assets/scenarios/aligned_approach.toml --telemetry out.csv --summary out.txt
+//   avalon-sim assets/scenarios/aligned_approach.toml --plots plots/   # PNG plots of the run
 //
 // Exit status: 0 when every pass/fail criterion of the scenario holds, 1 when the scenario
 // fails, 2 for bad input (a malformed scenario or vehicle file, an unwritable output).
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -15,6 +17,7 @@
 #include "avalon/error.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/scenario/scenario.h"
+#include "plots.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -25,6 +28,7 @@ int main(int argc, char** argv) {
   std::string scenario_path;
   std::string telemetry_path;
   std::string summary_path;
+  std::string plots_dir;
   double duration = 0;
   bool quiet = false;
   app.add_option("scenario", scenario_path, "scenario file (.toml)")->required();
@@ -34,6 +38,10 @@ int main(int argc, char** argv) {
   app.add_option("-d,--duration", duration,
                  "simulate this long [s] instead of the scenario's duration")
       ->check(CLI::PositiveNumber);
+  app.add_option("--plots", plots_dir,
+                 "write PNG plots of the run here (motion, actuators, mating; the mating phases "
+                 "shaded; python3-matplotlib); the telemetry goes to DIR/telemetry.csv unless "
+                 "--telemetry names another file");
   app.add_flag("-q,--quiet", quiet, "do not print the summary");
   CLI11_PARSE(app, argc, argv);
 
@@ -42,6 +50,17 @@ int main(int argc, char** argv) {
     if (duration > 0) scenario.duration = duration;
     avalon::ScenarioRunner runner(std::move(scenario));
     std::ofstream telemetry;
+    if (!plots_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(plots_dir, ec);
+      if (ec) {
+        std::cerr << "avalon-sim: cannot create " << plots_dir << ": " << ec.message() << "\n";
+        return 2;
+      }
+      if (telemetry_path.empty()) {
+        telemetry_path = (std::filesystem::path(plots_dir) / "telemetry.csv").string();
+      }
+    }
     if (!telemetry_path.empty()) {
       telemetry.open(telemetry_path, std::ios::binary);
       if (!telemetry) {
@@ -66,6 +85,24 @@ int main(int argc, char** argv) {
       if (!telemetry) {
         std::cerr << "avalon-sim: writing " << telemetry_path << " failed\n";
         return 2;
+      }
+      telemetry.close();
+    }
+    if (!plots_dir.empty()) {
+      // The plots take their phase times from the summary's events.
+      std::string plot_summary = summary_path;
+      if (plot_summary.empty()) {
+        plot_summary = (std::filesystem::path(plots_dir) / "summary.txt").string();
+        std::ofstream out(plot_summary);
+        avalon::WriteSummary(summary, out);
+        if (!out) {
+          std::cerr << "avalon-sim: cannot write the summary to " << plot_summary << "\n";
+          return 2;
+        }
+      }
+      for (const std::string& png :
+           avalon::WritePlots(telemetry_path, plot_summary, plots_dir, summary.name)) {
+        std::cerr << "avalon-sim: plot " << png << "\n";
       }
     }
     return summary.passed ? 0 : 1;
