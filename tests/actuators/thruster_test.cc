@@ -99,6 +99,97 @@ TEST(Thruster, MotorSettlesOnTheCommandAndStaysStableAtLargeSteps) {
   }
 }
 
+ThrusterSettings Motor() {
+  ThrusterSettings s = Bollard();
+  s.dynamics = RotorDynamics::kMotor;
+  s.motor.inertia = 0.02;
+  s.motor.torque_constant = 0.2;
+  s.motor.back_emf_constant = 0.2;
+  s.motor.resistance = 0.5;
+  s.motor.max_voltage = 200;
+  return s;
+}
+
+TEST(Thruster, MotorAsternCarriesTheReverseTorqueCurve) {
+  // Steady running astern: the motor's torque balances the water's torque of the reverse curve,
+  // τ_m = ρD⁵K_Q,rev n² (analytic, at J = 0), and the hull takes it with the astern sign.
+  EffectorBench bench;
+  ThrusterSettings s = Motor();
+  s.reverse_thrust_coefficient.polynomial = {0.3};
+  s.reverse_torque_coefficient.polynomial = {0.08};  // forward 0.05
+  Thruster thruster(s);
+  thruster.SetRpm(-900);  // n = −15 rev/s
+  const EffectorOutput out = bench.Run(thruster, 20.0, 0.01);
+  const double q = 1025.0 * std::pow(0.3, 5) * 0.08 * 15.0 * 15.0;  // 44.8 N·m
+  EXPECT_NEAR(thruster.rpm(), -900, 1e-6);
+  EXPECT_NEAR(thruster.torque(), -q, 1e-9 * q);
+  EXPECT_NEAR(thruster.motor_torque(), -q, 1e-6 * q);
+  EXPECT_NEAR(out.wrench.moment.x(), +q, 1e-6 * q);  // right-handed astern: hull turns about +x
+}
+
+TEST(Thruster, MotorWindmillsWhenTheFlowDrivesThePropeller) {
+  // K_Q = 0.05 − 0.1 J is negative beyond J = 0.5: at 300 rpm (n = 5 rev/s) with 1.2 m/s of
+  // advance, J = 0.8 and the water drives the propeller. In steady running the motor brakes it
+  // (a generator: negative torque and current), the hull is pushed about +x, the opposite of
+  // driving, and the shaft power 2πnQ is negative (the flow does work on the shaft).
+  EffectorBench bench;
+  ThrusterSettings s = Motor();
+  s.torque_coefficient.polynomial = {0.05, -0.1};
+  Thruster thruster(s);
+  bench.state.nu(0) = 1.2;
+  thruster.SetRpm(300);
+  const EffectorOutput out = bench.Run(thruster, 20.0, 0.01);
+  const double q = 1025.0 * std::pow(0.3, 5) * (0.05 - 0.1 * 0.8) * 25.0;  // −1.87 N·m
+  ASSERT_LT(q, 0);
+  EXPECT_NEAR(thruster.rpm(), 300, 1e-6);
+  EXPECT_NEAR(thruster.motor_torque(), q, 1e-6 * std::abs(q));
+  EXPECT_NEAR(out.wrench.moment.x(), -q, 1e-6 * std::abs(q));
+  EXPECT_LT(thruster.power(), 0);
+}
+
+TEST(Thruster, MotorExchangesAngularMomentumWithTheHullExactly) {
+  // Spin-up from rest and a reversal: the hull's angular impulse about the axis plus the rotor's
+  // change of angular momentum J Δω equals the water's angular impulse on the propeller, −∫Q dt
+  // (the motor's torque is internal). Rounding only: 1e-9 of the largest term.
+  for (double dt : {0.001, 0.05}) {
+    EffectorBench bench;
+    ThrusterSettings s = Motor();
+    Thruster thruster(s);
+    bench.state.nu(0) = 0.5;
+    double hull = 0, water = 0, scale = 0;
+    auto run = [&](double rpm, double seconds) {
+      thruster.SetRpm(rpm);
+      for (int i = 0; i < int(seconds / dt + 0.5); ++i) {
+        hull += bench.Step(thruster, dt).wrench.moment.x() * dt;
+        water -= thruster.torque() * dt;
+        scale = std::max(scale, std::abs(thruster.motor_torque()) * dt);
+      }
+    };
+    run(1200, 1.0);
+    const double omega_1 = thruster.rpm() * 2 * M_PI / 60;
+    // While spinning up the motor's torque exceeds the load by J ω̇: the hull feels more than Q.
+    EXPECT_GT(std::abs(thruster.motor_torque()), 0);
+    run(-800, 2.0);
+    const double rotor = s.motor.inertia * thruster.rpm() * 2 * M_PI / 60;
+    EXPECT_GT(omega_1, 0);
+    EXPECT_NEAR(hull + rotor, water, 1e-9 * std::max(scale, std::abs(rotor))) << "dt " << dt;
+    // Q alone would miss the rotor's angular momentum: the test can tell the difference.
+    EXPECT_GT(std::abs(rotor), 1e3 * 1e-9 * std::max(scale, std::abs(rotor)));
+  }
+}
+
+TEST(Thruster, MotorReactionExceedsTheLoadWhileSpinningUp) {
+  // First substep from rest at full voltage: the rotor barely turns, Q ≈ 0, but the motor's
+  // torque k_t·i is nearly the stall torque k_t V/R; the hull takes that, not Q.
+  EffectorBench bench;
+  ThrusterSettings s = Motor();
+  Thruster thruster(s);
+  thruster.SetRpm(1200);
+  const EffectorOutput out = bench.Step(thruster, 1e-4);
+  EXPECT_GT(thruster.motor_torque(), 100 * std::abs(thruster.torque()));
+  EXPECT_NEAR(out.wrench.moment.x(), -thruster.motor_torque(), 1e-12);
+}
+
 TEST(Thruster, MotorVoltageLimitCapsTheSpeed) {
   EffectorBench bench;
   ThrusterSettings s = Bollard();

@@ -145,7 +145,28 @@ void Thruster::SetDirection(const Vector3& direction) {
 
 double Thruster::power() const { return kTwoPi * (rpm_ / 60.0) * torque_; }
 
-void Thruster::StepRotor(double dt, double density) {
+const PropellerCurve& Thruster::TorqueCurve(bool reverse) const {
+  const PropellerCurve& r = settings_.reverse_torque_coefficient;
+  return reverse && (!r.polynomial.empty() || !r.table_j.empty()) ? r
+                                                                  : settings_.torque_coefficient;
+}
+
+double Thruster::LoadCoefficient(double density, double omega, bool reverse, double wetted) const {
+  // Q = c ω|ω| with ω = 2πn and c = ρD⁵K_Q(J)/(2π)², K_Q from the curve for the shaft's sense of
+  // rotation and used as published: negative where the flow drives the propeller (windmilling).
+  // At ω = 0 the advance ratio is unbounded; the curve is read at its limit for the inflow's sign.
+  double j = 0;
+  if (omega != 0) {
+    j = advance_speed_ * kTwoPi / (std::abs(omega) * settings_.diameter);
+  } else if (advance_speed_ != 0) {
+    j = std::copysign(kMaxAdvanceRatio, advance_speed_);
+  }
+  j = std::clamp(j, -kMaxAdvanceRatio, kMaxAdvanceRatio);
+  const double d5 = std::pow(settings_.diameter, 5);
+  return wetted * density * d5 * TorqueCurve(reverse).Evaluate(j) / (kTwoPi * kTwoPi);
+}
+
+void Thruster::StepRotor(double dt, double density, double wetted) {
   if (!(dt > 0)) return;
   double target = std::abs(rpm_command_) < settings_.dead_band_rpm ? 0.0 : rpm_command_;
   target = std::clamp(target, -settings_.max_rpm, settings_.max_rpm);
@@ -159,27 +180,47 @@ void Thruster::StepRotor(double dt, double density) {
       break;
     case RotorDynamics::kMotor: {
       const MotorSettings& m = settings_.motor;
-      // Propeller load Q = c ω|ω| with ω = 2πn: c = ρD⁵K_Q/(2π)².
       const double omega = rpm_ * kTwoPi / 60.0;
       const double omega_cmd = target * kTwoPi / 60.0;
-      const double j_raw =
-          omega != 0 ? advance_speed_ * kTwoPi / (std::abs(omega) * settings_.diameter) : 0;
-      const PropellerCurve& kq = settings_.torque_coefficient;
-      const double d5 = std::pow(settings_.diameter, 5);
-      const double j_now = std::clamp(j_raw, -kMaxAdvanceRatio, kMaxAdvanceRatio);
-      const double c = std::max(0.0, density * d5 * kq.Evaluate(j_now) / (kTwoPi * kTwoPi));
-      // Steady-state voltage for the command, then J ω̇ = k_t (V − k_e ω)/R − c ω|ω| stepped by
-      // backward Euler: c ω⁺|ω⁺| + β ω⁺ − γ = 0 with β = k_t k_e/R + J/dt, γ = k_t V/R + J ω/dt,
-      // solved in closed form. Monotone and stable for any substep.
+      // The load now (the curve for the present sense of rotation, or the command's from rest)
+      // and at the command, whose steady-state voltage V = k_e ω_c + R Q(ω_c)/k_t settles the
+      // motor on it.
+      const double c =
+          LoadCoefficient(density, omega, omega != 0 ? omega < 0 : omega_cmd < 0, wetted);
+      const double c_cmd = LoadCoefficient(density, omega_cmd, omega_cmd < 0, wetted);
       const double voltage =
           std::clamp(m.back_emf_constant * omega_cmd +
-                         m.resistance * c * omega_cmd * std::abs(omega_cmd) / m.torque_constant,
+                         m.resistance * c_cmd * omega_cmd * std::abs(omega_cmd) / m.torque_constant,
                      -m.max_voltage, m.max_voltage);
+      // J ω̇ = k_t (V − k_e ω)/R − Q(ω). For c >= 0 (a load) backward Euler with c held,
+      // c ω⁺|ω⁺| + β ω⁺ − γ = 0 with β = k_t k_e/R + J/dt, γ = k_t V/R + J ω/dt, solved in closed
+      // form: monotone and stable for any substep. For c < 0 (the flow drives the propeller) Q is
+      // linearised about ω, Q(ω) + s (ω⁺ − ω), with s = max(0, dQ/dω) implicit: dQ/dω includes
+      // the change of J with ω, which is what makes windmilling settle.
       const double beta = m.torque_constant * m.back_emf_constant / m.resistance + m.inertia / dt;
       const double gamma = m.torque_constant * voltage / m.resistance + m.inertia * omega / dt;
-      const double root =
-          2.0 * std::abs(gamma) / (beta + std::sqrt(beta * beta + 4.0 * c * std::abs(gamma)));
-      rpm_ = std::copysign(root, gamma) * 60.0 / kTwoPi;
+      double omega_next;
+      if (c >= 0) {
+        const double root =
+            2.0 * std::abs(gamma) / (beta + std::sqrt(beta * beta + 4.0 * c * std::abs(gamma)));
+        omega_next = std::copysign(root, gamma);
+        rotor_load_ = c * omega_next * std::abs(omega_next);
+      } else {
+        const bool reverse = omega < 0;
+        auto load_at = [&](double w) {
+          return LoadCoefficient(density, w, reverse, wetted) * w * std::abs(w);
+        };
+        const double q = c * omega * std::abs(omega);
+        const double h = 1e-6 * std::max(1.0, std::abs(omega));
+        const double slope = std::max(0.0, (load_at(omega + h) - load_at(omega - h)) / (2 * h));
+        omega_next = (gamma - q + slope * omega) / (beta + slope);
+        rotor_load_ = q + slope * (omega_next - omega);
+      }
+      rpm_ = std::clamp(omega_next * 60.0 / kTwoPi, -settings_.max_rpm, settings_.max_rpm);
+      // The motor's torque on the rotor from the rotor's own balance over the substep,
+      // J (ω⁺ − ω)/dt = τ_m − Q: k_t·i⁺ unless the speed limit cut ω⁺. The stator passes −τ_m to
+      // the hull, so hull and rotor exchange angular momentum exactly.
+      motor_torque_ = m.inertia * (rpm_ * kTwoPi / 60.0 - omega) / dt + rotor_load_;
       break;
     }
   }
@@ -188,30 +229,35 @@ void Thruster::StepRotor(double dt, double density) {
 
 void Thruster::Step(const EffectorContext& ctx, EffectorOutput* out) {
   const double density = ctx.water.density();
-  StepRotor(ctx.dt, density);
   const Vector3& p = settings_.position;
   // Speed of advance: the propeller's speed through the water along its axis (the local flow,
   // water relative to the point, includes body rotation and current), reduced by the wake.
   const double inflow = -ctx.FlowAt(p).dot(direction_);
   advance_speed_ = (1.0 - settings_.wake_fraction) * inflow;
-  const PropellerLoad load = PropellerOpenWater(settings_, density, rpm_ / 60.0, advance_speed_);
-  advance_ratio_ = load.advance_ratio;
   // Thrust fades out as the disc leaves the water: wetted share of the disc's height.
   const double wetted = std::clamp(ctx.DepthAt(p) / settings_.diameter + 0.5, 0.0, 1.0);
+  StepRotor(ctx.dt, density, wetted);
+  const PropellerLoad load = PropellerOpenWater(settings_, density, rpm_ / 60.0, advance_speed_);
+  advance_ratio_ = load.advance_ratio;
   double thrust = load.thrust * wetted;
   double torque = load.torque * wetted;
-  // A thrust limit is a power limit: the torque is scaled with the thrust.
+  const bool motor = settings_.dynamics == RotorDynamics::kMotor;
+  if (motor) torque = rotor_load_;  // what the rotor felt over the substep
+  // A thrust limit is a power limit: the torque is scaled with the thrust (the motor model's
+  // torque is its own; its supply voltage limits its power).
   if (std::abs(thrust) > settings_.max_thrust) {
     const double scale = settings_.max_thrust / std::abs(thrust);
     thrust *= scale;
-    torque *= scale;
+    if (!motor) torque *= scale;
   }
   thrust_ = thrust;
   torque_ = torque;
+  if (!motor) motor_torque_ = torque;  // no rotor inertia: the shaft passes Q straight on
   out->AddForceAt(thrust * direction_, p);
-  // Reaction torque: the water's drag torque on a propeller turning right-handed about d acts
-  // about −d; the motor passes it to the hull.
-  out->wrench.moment -= double(settings_.handedness) * torque * direction_;
+  // Reaction torque: the motor turns the rotor with τ_m about h·d and the stator, part of the hull,
+  // takes −τ_m. In steady running τ_m = Q (the water's drag torque); while the rotor speeds up or
+  // slows down τ_m = Q + J ω̇ (Newton's third law at the stator).
+  out->wrench.moment -= double(settings_.handedness) * motor_torque_ * direction_;
 }
 
 }  // namespace avalon

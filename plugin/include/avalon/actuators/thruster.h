@@ -1,7 +1,8 @@
 // Thrusters and propellers: open-water propeller law, rotor dynamics, limits, dead band.
 //
 //   T = ρ D⁴ K_T(J) n|n|      along the thruster's direction d [N]
-//   Q = ρ D⁵ K_Q(J) n|n|      reaction torque on the vehicle, −Q·h·d about the thruster [N·m]
+//   Q = ρ D⁵ K_Q(J) n|n|      the water's torque on the propeller [N·m]; the hull takes the
+//                             motor's −τ_m·h·d (τ_m = Q in steady running, Q + J ω̇ for kMotor)
 // with n the shaft speed [rev/s] (rpm / 60), D the diameter [m], h = +1 for a propeller that turns
 // right-handed about d at positive n (then the water's drag torque, and so the torque on the
 // vehicle, is about −d), and the advance ratio J = V_a / (|n| D), V_a = (1 − w) · (inflow along d),
@@ -44,9 +45,13 @@ enum class RotorDynamics {
 
 /// A permanent-magnet DC motor driving the propeller:
 ///   J ω̇ = k_t i − Q(ω),  i = (V − k_e ω) / R,  ω = 2π n,
-/// stepped linearly implicitly (the back-EMF and propeller-load slopes are implicit), so it is
-/// stable for any substep. The voltage for a speed command is its steady-state value
+/// Q(ω) = ρD⁵K_Q(J)n|n| with the reverse curve at n < 0 and K_Q as published (negative K_Q, the
+/// flow driving the propeller, makes the motor a generator). Stepped by backward Euler (the
+/// back-EMF and a positive load implicit; a negative load explicit), so it is stable for any
+/// substep with a load. The voltage for a speed command is its steady-state value
 /// V = k_e ω_cmd + R Q(ω_cmd)/k_t, clamped to ±max_voltage, so the motor settles on the command.
+/// The hull takes the motor's torque −k_t i, not −Q: they differ by J ω̇ while the rotor speeds
+/// up or slows down.
 struct MotorSettings {
   double inertia = 0.01;           ///< rotor + propeller + entrained water [kg·m²], > 0
   double torque_constant = 0.1;    ///< k_t [N·m/A], > 0
@@ -111,7 +116,13 @@ class Thruster : public Effector {
   double rpm_command() const { return rpm_command_; }
   double rpm() const { return rpm_; }        ///< present shaft speed [rev/min]
   double thrust() const { return thrust_; }  ///< last substep's thrust along +d [N]
-  double torque() const { return torque_; }  ///< last substep's Q [N·m]
+  /// Last substep's Q [N·m], the water's torque on the propeller (sign of n; negative when the
+  /// flow drives it). For kMotor, the load the rotor felt over the substep.
+  double torque() const { return torque_; }
+  /// Last substep's torque of the motor on the rotor τ_m [N·m], about h·d, sign of n; the hull
+  /// takes −τ_m. Q in steady running; Q + J ω̇ for kMotor while the rotor accelerates; Q for the
+  /// other dynamics (they have no rotor inertia).
+  double motor_torque() const { return motor_torque_; }
   double advance_ratio() const { return advance_ratio_; }
   double power() const;  ///< shaft power 2π n Q [W]
   const ThrusterSettings& settings() const { return settings_; }
@@ -124,7 +135,10 @@ class Thruster : public Effector {
   void Step(const EffectorContext& ctx, EffectorOutput* out) override;
 
  private:
-  void StepRotor(double dt, double density);
+  void StepRotor(double dt, double density, double wetted);
+  const PropellerCurve& TorqueCurve(bool reverse) const;
+  /// c of the load Q = c ω|ω| at shaft speed ω [rad/s] and the present speed of advance.
+  double LoadCoefficient(double density, double omega, bool reverse, double wetted) const;
 
   ThrusterSettings settings_;
   Vector3 direction_;
@@ -132,6 +146,8 @@ class Thruster : public Effector {
   double rpm_ = 0;
   double thrust_ = 0;
   double torque_ = 0;
+  double motor_torque_ = 0;
+  double rotor_load_ = 0;
   double advance_ratio_ = 0;
   double advance_speed_ = 0;
 };
