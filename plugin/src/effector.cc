@@ -24,6 +24,7 @@ double EffectorContext::PressureAt(const Vector3& p_OP_S) const {
 
 Payload::Payload(std::string_view name, double mass, const Vector3& position) : name_(name) {
   Set(mass, position);
+  stepped_mass_ = mass_;
 }
 
 void Payload::Set(double mass, const Vector3& position) {
@@ -35,6 +36,9 @@ void Payload::Set(double mass, const Vector3& position) {
 }
 
 void Payload::Step(const EffectorContext&, EffectorOutput* out) {
+  // A change of mass since the last substep crossed the hull, at the payload's point.
+  if (mass_ != stepped_mass_) out->mass_exchanges.push_back({mass_ - stepped_mass_, position_});
+  stepped_mass_ = mass_;
   if (mass_ > 0) out->point_masses.push_back({mass_, position_});
 }
 

@@ -11,6 +11,7 @@
 #include "avalon/frames.h"
 #include "avalon/water.h"
 #include "internal/compiled_model.h"
+#include "internal/mass_change.h"
 #include "internal/substep.h"
 
 namespace avalon {
@@ -51,6 +52,7 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
   state_.mass = c.mass;
   state_.center_of_gravity = Vec3(c.r_g);
   effector_output_.point_masses.reserve(kPayloadCapacity);
+  effector_output_.mass_exchanges.reserve(kPayloadCapacity);
   RefreshState();
 }
 
@@ -141,6 +143,7 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     out.wrench = Wrench{};
     out.contact_wrench = Wrench{};
     out.point_masses.clear();
+    out.mass_exchanges.clear();
     const EffectorContext ctx{dt, s, water_};
     for (size_t i = 0; i < effectors_.size(); ++i) {
       const Wrench before = out.wrench + out.contact_wrench;
@@ -151,12 +154,25 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   }
   // Without payloads the mass matrix stays what the last payload-free substep left.
   if (!out.point_masses.empty() || has_payloads_) {
+    const Matrix6 M_old = Eigen::Map<const Matrix6>(c.M);
     k.compiled.SetMassProperties(out.point_masses.data(), int(out.point_masses.size()), &c);
+    // Momentum, not velocity, survives a change of mass (internal/mass_change.h). The first
+    // substep only establishes the payloads the body started with.
+    if (masses_established_) {
+      const Vector6 nu_r = internal::ConserveMomentum(
+          M_old, Eigen::Map<const Matrix6>(c.M), out.mass_exchanges.data(),
+          int(out.mass_exchanges.size()), s.current_S, s.nu_r);
+      for (int i = 0; i < 6; ++i) l.nu_r[i] = l.nu[i] = nu_r[i];
+      for (int i = 0; i < 3; ++i) l.nu[i] += s.current_S[i];
+      s.nu_r = nu_r;
+      s.nu = Eigen::Map<const Vector6>(l.nu);
+    }
     mass_matrix_ = Eigen::Map<const Matrix6>(c.M);
     s.mass = c.mass;
     s.center_of_gravity = Vec3(c.r_g);
     has_payloads_ = !out.point_masses.empty();
   }
+  masses_established_ = true;
   UpdateHydrostatics();
   damping_scale_ = settings_.scale_damping_with_wetted_fraction ? s.wetted_fraction : 1.0;
   k.compiled.SetDampingScale(dt, damping_scale_, &c);

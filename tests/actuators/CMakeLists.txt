@@ -3,6 +3,7 @@ avalon_add_test(avalon_actuators_tests SOURCES
   ballast_trim_test.cc
   control_surface_test.cc
   dsrv_derivation_test.cc
+  mass_change_test.cc
   thruster_test.cc
   vehicle_file_test.cc
   vehicle_validation_test.cc)

@@ -47,6 +47,12 @@ struct EffectorOutput {
   /// that the contact solver returns it in full; see docs/added_mass.md.
   Wrench contact_wrench;
   std::vector<PointMass> point_masses;
+  /// Mass that crossed the hull this substep [kg] at a point [m], S: > 0 taken in from the sea
+  /// (it arrives with the water's velocity, so the vehicle feels the reaction −ṁ·v_r there),
+  /// < 0 put out (it leaves with the body's own velocity there). Every other change of
+  /// point_masses from one substep to the next is internal (trim, rescuees against ballast) and
+  /// conserves the vehicle's momentum (docs/vehicles.md, "Mass changes").
+  std::vector<PointMass> mass_exchanges;
 
   void AddForceAt(const Vector3& force, const Vector3& p_OP) { wrench.AddForceAt(force, p_OP); }
 };
@@ -62,6 +68,9 @@ class Effector {
 };
 
 /// A mass the vehicle carries, settable at run time (people taken aboard, a dropped weight).
+/// A change of its mass crosses the hull: a lighter payload leaves with the body's velocity, a
+/// heavier one arrives at rest in the water (EffectorOutput::mass_exchanges); moving it is
+/// internal.
 class Payload final : public Effector {
  public:
   explicit Payload(std::string_view name, double mass = 0,
@@ -77,6 +86,7 @@ class Payload final : public Effector {
   std::string name_;
   double mass_;
   Vector3 position_;
+  double stepped_mass_;  ///< the mass of the last Step
 };
 
 }  // namespace avalon

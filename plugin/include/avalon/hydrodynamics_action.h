@@ -141,6 +141,7 @@ class HydrodynamicsAction : public btActionInterface {
   // Updated each substep.
   VehicleState state_;
   Matrix6 mass_matrix_;
+  bool masses_established_ = false;  ///< a substep has run: later mass changes keep momentum
   bool has_payloads_ = false;  ///< the last substep had point masses (mass_matrix_ includes them)
   // What wrenches() needs of the last substep: the velocity it started from, its length and the
   // damping scale (the wetted fraction, or 1).

@@ -75,11 +75,21 @@ void BallastTank::Step(const EffectorContext& ctx, EffectorOutput* out) {
   // more than comes in; the reported rates are what actually flows.
   if (volume_ >= settings_.capacity && flood > pump) flood = pump;
   if (volume_ <= 0 && pump > flood) pump = flood;
+  const double before = volume_;
   volume_ = std::clamp(volume_ + (flood - pump) * ctx.dt, 0.0, settings_.capacity);
   flood_rate_ = flood;
   pump_rate_ = pump;
   water_mass_ = density * volume_;
   if (water_mass_ > 0) out->point_masses.push_back({water_mass_, settings_.position});
+  // What crossed the hull: sea water in through the valve (it arrives at the water's velocity: the
+  // vehicle feels −ṁ·v_r at the tank) and water out through the pump (it leaves with the tank).
+  // A clamp at either end takes its excess off the flow that caused it.
+  double in = flood * ctx.dt, out_volume = pump * ctx.dt;
+  const double excess = (in - out_volume) - (volume_ - before);
+  if (excess > 0) in -= excess;
+  if (excess < 0) out_volume += excess;
+  if (in > 0) out->mass_exchanges.push_back({density * in, settings_.position});
+  if (out_volume > 0) out->mass_exchanges.push_back({-density * out_volume, settings_.position});
 }
 
 }  // namespace avalon
