@@ -26,6 +26,6 @@ endif()
 #   nice avalon-soak --seconds 3600 > soak.txt
 find_package(CLI11 REQUIRED)
 add_executable(avalon-soak soak/soak_main.cc)
-target_link_libraries(avalon-soak PRIVATE avalon::avalon CLI11::CLI11)
+target_link_libraries(avalon-soak PRIVATE avalon::docking CLI11::CLI11)
 target_compile_definitions(avalon-soak PRIVATE AVALON_SOAK_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 avalon_set_warnings(avalon-soak)

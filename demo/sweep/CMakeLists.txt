@@ -9,7 +9,7 @@ find_package(tomlplusplus REQUIRED)
 # The sweep file, the worker processes and the database, shared by the program and its tests.
 add_library(avalon_sweep STATIC sweep_file.cc outcome.cc results_db.cc worker.cc)
 target_include_directories(avalon_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(avalon_sweep PUBLIC avalon::avalon tomlplusplus::tomlplusplus SQLite::SQLite3)
+target_link_libraries(avalon_sweep PUBLIC avalon::docking tomlplusplus::tomlplusplus SQLite::SQLite3)
 avalon_set_warnings(avalon_sweep)
 
 add_executable(avalon-sweep sweep_main.cc)
