@@ -57,23 +57,23 @@ DemoSession::DemoSession(Scenario scenario) : runner_(std::move(scenario)) {
   ballast_ = dsrv.Find<BallastTank>("ballast");
   trim_ = dsrv.Find<TrimSystem>("trim");
   if (trim_ != nullptr) operator_.trim_hold = trim_->forward_fraction();
-  runner_.world().setInternalTickCallback(&DemoSession::PreTick, this, /*isPreTick=*/true);
 }
 
-DemoSession::~DemoSession() { runner_.world().setInternalTickCallback(nullptr, nullptr, true); }
-
-void DemoSession::PreTick(btDynamicsWorld* world, btScalar /*dt*/) {
-  static_cast<DemoSession*>(world->getWorldUserInfo())->ImposeManualControls();
-}
-
-void DemoSession::ImposeManualControls() {
-  // Runs inside stepSimulation, after the runner wrote its controls: never throws or allocates.
-  if (operator_.autopilot) return;
-  for (std::size_t i = 0; i < thrusters_.size(); ++i) {
-    if (thrusters_[i] != nullptr) thrusters_[i]->SetToggle(operator_.thrusters[i]);
+void DemoSession::PushOperatorControls() {
+  OperatorControls controls;
+  controls.engaged = !operator_.autopilot;
+  if (controls.engaged) {
+    for (std::size_t i = 0; i < thrusters_.size(); ++i) {
+      if (thrusters_[i] != nullptr)
+        controls.shafts.push_back({kThrusterNames[i], true, double(operator_.thrusters[i])});
+    }
+    if (propulsion_ != nullptr)
+      controls.shafts.push_back(
+          {runner_.dsrv().roles().propulsion, false, operator_.propulsor_rpm});
+    if (trim_ != nullptr)
+      controls.trims.push_back({std::string(trim_->name()), operator_.trim_hold});
   }
-  if (propulsion_ != nullptr) propulsion_->SetRpm(operator_.propulsor_rpm);
-  if (trim_ != nullptr) trim_->SetForwardFraction(operator_.trim_hold);
+  runner_.SetOperatorControls(controls);
 }
 
 void DemoSession::SetAutopilot(bool on) {
@@ -85,12 +85,13 @@ void DemoSession::SetAutopilot(bool on) {
     operator_.rudder = operator_.stern_plane = 0;
     dsrv.SetRudder(0);
     dsrv.SetSternPlane(0);
-    return;
+  } else {
+    // Take over from where the autopilot left things.
+    for (std::size_t i = 0; i < thrusters_.size(); ++i) operator_.thrusters[i] = 0;
+    operator_.propulsor_rpm = propulsion_ != nullptr ? propulsion_->rpm_command() : 0.0;
+    if (trim_ != nullptr) operator_.trim_hold = trim_->forward_fraction();
   }
-  // Take over from where the autopilot left things.
-  for (std::size_t i = 0; i < thrusters_.size(); ++i) operator_.thrusters[i] = 0;
-  operator_.propulsor_rpm = propulsion_ != nullptr ? propulsion_->rpm_command() : 0.0;
-  if (trim_ != nullptr) operator_.trim_hold = trim_->forward_fraction();
+  PushOperatorControls();
 }
 
 void DemoSession::ToggleThruster(int index, int direction) {
@@ -191,6 +192,7 @@ std::string DemoSession::ApplyVehicleCommand(OperatorCommand command) {
     default:
       return std::string("not a vehicle command: ") + OperatorCommandName(command);
   }
+  PushOperatorControls();
   if (ballast_ != nullptr) {
     ballast_->SetPumpSpeed(operator_.pump_running ? operator_.ballast_rate : 0.0);
     ballast_->SetValveOpening(operator_.sea_valve_open ? operator_.ballast_rate : 0.0);

@@ -3,15 +3,14 @@
 // and gives the renderer the vehicles' poses in the mesh convention.
 //
 // Manual control: with the autopilot off, the operator's hover-thruster toggles, propulsor rpm and
-// held trim are imposed on the actuators at the start of every substep (a Bullet pre-tick
-// callback, after the runner's own controls and before the hydrodynamics reads them); rudder,
-// stern plane, ballast pump and sea valve are set directly, since the runner does not drive them.
+// held trim go to the runner as its OperatorControls, which it applies in every substep after its
+// own controls and before the hydrodynamics reads them; rudder, stern plane, ballast pump and sea
+// valve are set directly, since the runner does not drive them.
 #pragma once
 
 #include <array>
 #include <string>
 
-#include <LinearMath/btScalar.h>
 #include <Eigen/Geometry>
 
 #include "avalon/scenario/runner.h"
@@ -19,8 +18,6 @@
 #include "avalon/vehicle_state.h"
 #include "render/controls.h"
 #include "render/instruments.h"
-
-class btDynamicsWorld;
 
 namespace avalon {
 
@@ -47,7 +44,6 @@ class DemoSession {
  public:
   /// Builds the scenario's world. Throws ConfigError naming the file and field.
   explicit DemoSession(Scenario scenario);
-  ~DemoSession();
   DemoSession(const DemoSession&) = delete;
   DemoSession& operator=(const DemoSession&) = delete;
 
@@ -77,8 +73,8 @@ class DemoSession {
   VehicleState SubmarineState() const;
 
  private:
-  static void PreTick(btDynamicsWorld* world, btScalar dt);
-  void ImposeManualControls();
+  /// Hands the operator's settings to the runner (engaged while the autopilot is off).
+  void PushOperatorControls();
   void ToggleThruster(int index, int direction);
 
   ScenarioRunner runner_;

@@ -9,8 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include "avalon/actuators/propulsor.h"
+#include "avalon/actuators/thruster.h"
+#include "avalon/actuators/trim.h"
 #include "avalon/error.h"
 #include "avalon/scenario/runner.h"
+#include "avalon/vehicle.h"
 
 namespace avalon {
 namespace {
@@ -257,6 +261,48 @@ TEST(DockingScenario, MovingSubmarineFollowsTheThesisModel) {
   // The Bullet body is where the model is (float precision in a single build).
   const Vector3 p_W = runner.submarine_pose().p_W;
   EXPECT_NEAR(runner.water().ned().PositionNed(p_W).x(), expected, 1e-3);
+}
+
+TEST(OperatorControls, ReplaceTheAutopilotsCommandsInEverySubstepUntilHandedBack) {
+  ScenarioRunner runner(LoadScenario(kScenarios + "aligned_approach.toml"));
+  runner.Advance(1.0);
+  Thruster& vertical = runner.dsrv().Get<Thruster>("fwd_vertical_thruster");
+  Thruster& propulsor = runner.dsrv().Get<VectoredPropulsor>("propulsor").thruster();
+  TrimSystem& trim = runner.dsrv().Get<TrimSystem>("trim");
+  const double toggle_rpm = vertical.settings().toggle_rpm > 0 ? vertical.settings().toggle_rpm
+                                                               : vertical.settings().max_rpm;
+  OperatorControls hand;
+  hand.engaged = true;
+  hand.shafts = {{"fwd_vertical_thruster", true, -1.0}, {"propulsor", false, 55.0}};
+  hand.trims = {{"trim", 0.9}};
+  runner.SetOperatorControls(hand);
+  for (int i = 0; i < 3; ++i) {
+    runner.Step();  // the autopilot writes its commands first; the operator's win
+    EXPECT_EQ(vertical.rpm_command(), -toggle_rpm);
+    EXPECT_EQ(propulsor.rpm_command(), 55.0);
+    EXPECT_EQ(trim.target_forward_fraction(), 0.9);
+  }
+  // A bad command is refused whole: the operator keeps the controls as they were.
+  OperatorControls bad = hand;
+  bad.shafts.push_back({"warp_drive", true, 1.0});
+  EXPECT_THROW(runner.SetOperatorControls(bad), std::invalid_argument);
+  bad = hand;
+  bad.shafts[0].value = 2.0;
+  EXPECT_THROW(runner.SetOperatorControls(bad), std::invalid_argument);
+  bad = hand;
+  bad.shafts[1].value = std::nan("");
+  EXPECT_THROW(runner.SetOperatorControls(bad), std::invalid_argument);
+  bad = hand;
+  bad.trims[0].name = "propulsor";
+  EXPECT_THROW(runner.SetOperatorControls(bad), std::invalid_argument);
+  runner.Step();
+  EXPECT_EQ(vertical.rpm_command(), -toggle_rpm);
+  // Handed back, the autopilot's own commands reach the actuators again.
+  hand.engaged = false;
+  runner.SetOperatorControls(hand);
+  runner.Step();
+  EXPECT_NE(propulsor.rpm_command(), 55.0);
+  EXPECT_NE(trim.target_forward_fraction(), 0.9);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include <btBulletDynamicsCommon.h>
 
@@ -33,6 +34,17 @@ struct Channel {
   double manual = 0;  // normalised shaft speed while the autopilot is off
 };
 
+// The operator's commands, resolved to the actuators (OperatorControls).
+struct HandShaft {
+  Thruster* thruster = nullptr;
+  bool toggle = true;
+  double value = 0;
+};
+struct HandTrim {
+  TrimSystem* trim = nullptr;
+  double forward_fraction = 0;
+};
+
 }  // namespace
 
 struct ScenarioRunner::Impl {
@@ -47,6 +59,23 @@ struct ScenarioRunner::Impl {
   std::array<char, 240> refusal{};  // why the landing was refused (fixed: Step never allocates)
   bool match_attitude = true;
   bool athwartships = false;
+
+  bool hand_engaged = false;
+  std::vector<HandShaft> hand_shafts;
+  std::vector<HandTrim> hand_trims;
+
+  // After the runner's controls: the operator's, validated when they were set (never throws).
+  void ApplyOperatorControls() const {
+    if (!hand_engaged) return;
+    for (const HandShaft& h : hand_shafts) {
+      if (h.toggle) {
+        h.thruster->SetToggle(int(h.value));
+      } else {
+        h.thruster->SetRpm(h.value);
+      }
+    }
+    for (const HandTrim& h : hand_trims) h.trim->SetForwardFraction(h.forward_fraction);
+  }
 };
 
 ScenarioRunner::ScenarioRunner(Scenario scenario)
@@ -183,6 +212,38 @@ SeatTarget ScenarioRunner::CurrentSeat() const {
 
 void ScenarioRunner::SetTelemetry(std::ostream* csv) { impl_->telemetry.Start(csv, *this); }
 
+void ScenarioRunner::SetOperatorControls(const OperatorControls& controls) {
+  // Resolve and check everything first, so that a bad command changes nothing.
+  std::vector<HandShaft> shafts;
+  std::vector<HandTrim> trims;
+  for (const OperatorControls::Shaft& s : controls.shafts) {
+    Thruster* t = dsrv_->Find<Thruster>(s.name);
+    if (auto* p = dsrv_->Find<VectoredPropulsor>(s.name)) t = &p->thruster();
+    if (!t)
+      throw std::invalid_argument("operator controls: the DSRV has no thruster or propulsor '" +
+                                  s.name + "'");
+    if (!std::isfinite(s.value))
+      throw std::invalid_argument("operator controls: '" + s.name + "': value must be finite");
+    if (s.toggle && s.value != -1 && s.value != 0 && s.value != 1)
+      throw std::invalid_argument("operator controls: '" + s.name +
+                                  "': toggle must be -1, 0 or +1");
+    shafts.push_back({t, s.toggle, s.value});
+  }
+  for (const OperatorControls::Trim& s : controls.trims) {
+    TrimSystem* t = dsrv_->Find<TrimSystem>(s.name);
+    if (!t)
+      throw std::invalid_argument("operator controls: the DSRV has no trim system '" + s.name +
+                                  "'");
+    if (!std::isfinite(s.forward_fraction))
+      throw std::invalid_argument("operator controls: '" + s.name +
+                                  "': forward fraction must be finite");
+    trims.push_back({t, s.forward_fraction});
+  }
+  impl_->hand_engaged = controls.engaged;
+  impl_->hand_shafts = std::move(shafts);
+  impl_->hand_trims = std::move(trims);
+}
+
 void ScenarioRunner::ApplyTimeline() {
   Impl& m = *impl_;
   while (next_event_ < scenario_.timeline.size() &&
@@ -306,6 +367,7 @@ void ScenarioRunner::Step() {
   ApplyTimeline();
   MoveSubmarine();
   UpdateControls();
+  m.ApplyOperatorControls();
   world_->stepSimulation(btScalar(substep_), 0, btScalar(substep_));
   ++step_count_;
   time_ = double(step_count_) / scenario_.substeps_per_second;

@@ -47,6 +47,27 @@ struct BodyPose {
   Vector3 p_W = Vector3::Zero();
 };
 
+/// The operator's hand on the DSRV's controls (the demo's manual mode). While `engaged`, every
+/// substep applies these commands after the runner's own (autopilot and timeline), so they are
+/// what the actuators see in that substep; the autopilot keeps running underneath. Actuators not
+/// named here stay with the runner.
+struct OperatorControls {
+  /// A shaft command for a Thruster or a VectoredPropulsor, by actuator name.
+  struct Shaft {
+    std::string name;
+    bool toggle = true;  ///< true: `value` is Zehner's three-state toggle −1, 0, +1
+    double value = 0;    ///< the toggle, or (toggle = false) the shaft speed [rev/min]
+  };
+  /// A trim system's forward fraction [0, 1], by actuator name.
+  struct Trim {
+    std::string name;
+    double forward_fraction = 0.5;
+  };
+  bool engaged = false;  ///< false: the runner's own controls act alone
+  std::vector<Shaft> shafts;
+  std::vector<Trim> trims;
+};
+
 class ScenarioRunner {
  public:
   /// Builds the world. Throws ConfigError (vehicle file problems, a scenario the vehicle cannot
@@ -59,6 +80,11 @@ class ScenarioRunner {
   /// CSV telemetry sink (header written at once); nullptr stops it. Not owned.
   void SetTelemetry(std::ostream* csv);
 
+  /// Gives the controls to the operator (`engaged`) or back to the runner; call between
+  /// substeps. Throws std::invalid_argument for a name that is not a thruster, propulsor or trim
+  /// system of the DSRV, a toggle other than −1, 0, +1, or a non-finite value.
+  void SetOperatorControls(const OperatorControls& controls);
+
   /// One fixed substep. Never throws; allocation-free except for telemetry stream I/O.
   void Step();
   /// Steps until `time` [s] (or the end).
@@ -70,14 +96,18 @@ class ScenarioRunner {
   double substep() const { return substep_; }
 
   const Scenario& scenario() const { return scenario_; }
-  btDiscreteDynamicsWorld& world() const { return *world_; }
+  btDiscreteDynamicsWorld& world() { return *world_; }
+  const btDiscreteDynamicsWorld& world() const { return *world_; }
   const Water& water() const { return *water_; }
   /// Replaces the steady part of the current from now on (the thesis's "Toggle Current" menu).
   /// Throws std::invalid_argument for a non-finite or malformed current.
   void SetCurrent(const CurrentSettings& current);
-  btRigidBody* dsrv_body() const { return dsrv_body_; }
-  btRigidBody* submarine_body() const { return sub_body_; }
-  AttachedVehicle& dsrv() const { return *dsrv_; }
+  btRigidBody* dsrv_body() { return dsrv_body_; }
+  const btRigidBody* dsrv_body() const { return dsrv_body_; }
+  btRigidBody* submarine_body() { return sub_body_; }
+  const btRigidBody* submarine_body() const { return sub_body_; }
+  AttachedVehicle& dsrv() { return *dsrv_; }
+  const AttachedVehicle& dsrv() const { return *dsrv_; }
   const VehicleState& dsrv_state() const;
   BodyPose dsrv_pose() const;
   BodyPose submarine_pose() const;
