@@ -207,7 +207,8 @@ void WriteOutputs(const avalon::ScenarioSummary& summary, const fs::path& summar
 Eigen::Isometry3d ScenarioSubmarinePose(const avalon::Scenario& scenario) {
   const avalon::SubmarineSpec& sub = scenario.submarine;
   avalon::Vector3 p_ned = sub.position_ned;
-  if (sub.mode == "resting") p_ned.z() = scenario.seabed_depth - 0.5 * sub.diameter;
+  if (sub.mode == avalon::SubmarineMode::kResting)
+    p_ned.z() = scenario.seabed_depth - 0.5 * sub.diameter;
   return avalon::MeshPoseFromSname(kR_WN * avalon::RotationFromEuler(sub.attitude), kR_WN * p_ned);
 }
 

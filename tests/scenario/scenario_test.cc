@@ -65,6 +65,37 @@ TEST(ScenarioFile, RejectsNonsenseNumbers) {
                     9, "value");
 }
 
+TEST(ScenarioFile, MatingLimitsAreTheMonitorsAtTheFilesLineAndField) {
+  // The file and the MatingMonitor share one statement of each limit (CheckMatingSettings): what
+  // one rejects the other rejects, and the file names its line and key.
+  ExpectConfigError(Minimal("[mating]\nrescuees = 1001\n"), 6, "mating.rescuees");
+  ExpectConfigError(Minimal("[mating]\nrescuees = -1\n"), 6, "mating.rescuees");
+  ExpectConfigError(Minimal("[mating]\nrescuees = 5000000000\n"), 6, "mating.rescuees");
+  ExpectConfigError(Minimal("[mating]\ntilt_tolerance_deg = 0.0\n"), 6, "tilt_tolerance_deg");
+  ExpectConfigError(Minimal("[mating]\n[mating.skirt]\ndischarge_coefficient = 1.5\n"), 7,
+                    "mating.skirt.discharge_coefficient");
+  MatingSettings settings;
+  settings.rescuees = 1001;
+  EXPECT_THROW(MatingMonitor{settings}, std::invalid_argument);
+  settings.rescuees = 1000;
+  EXPECT_NO_THROW(MatingMonitor{settings});
+  EXPECT_NO_THROW(ParseScenario(Minimal("[mating]\nrescuees = 1000\n"), "test.toml"));
+}
+
+TEST(ScenarioFile, ReadsTheSubmarineModeAndMatingActionsAsEnums) {
+  const Scenario s = ParseScenario(
+      Minimal("[submarine]\nmode = \"moving\"\n[[timeline]]\ntime = 1.0\ncommand = \"mating\"\n"
+              "action = \"flood\"\n"),
+      "test.toml");
+  EXPECT_EQ(s.submarine.mode, SubmarineMode::kMoving);
+  ASSERT_EQ(s.timeline.size(), 1u);
+  EXPECT_EQ(s.timeline[0].action, MatingAction::kFlood);
+  EXPECT_EQ(ParseScenario(Minimal(""), "test.toml").submarine.mode, SubmarineMode::kResting);
+  ExpectConfigError(Minimal("[submarine]\nmode = \"sinking\"\n"), 6, "mode");
+  ExpectConfigError(Minimal("[[timeline]]\ntime = 0.0\ncommand = \"mating\"\naction = \"dock\"\n"),
+                    8, "action");
+}
+
 TEST(ScenarioFile, SortsTheTimelineByTimeKeepingFileOrderOfTies) {
   const Scenario s =
       ParseScenario(Minimal("[[timeline]]\ntime = 5.0\ngoal = \"off\"\n[[timeline]]\ntime = 1.0\n"

@@ -12,10 +12,6 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 // Samples around the rim for the mean gap: even, so the integral of (1 + cos φ) is exact.
 constexpr int kRimSamples = 32;
 
-void Require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("MatingSettings: ") + what);
-}
-
 }  // namespace
 
 std::string_view MatingPhaseName(MatingPhase phase) {
@@ -58,7 +54,15 @@ double OrificeFlow(double discharge_coefficient, double area, double pressure_di
   return discharge_coefficient * area * std::sqrt(2.0 * pressure_difference / density);
 }
 
-MatingMonitor::MatingMonitor(const MatingSettings& settings) : settings_(settings) {
+std::optional<SettingProblem> CheckMatingSettings(const MatingSettings& settings) {
+  // Each limit as "<field> <what it must be>"; the first one broken is the problem.
+  std::optional<SettingProblem> problem;
+  auto Require = [&problem](bool ok, std::string_view what) {
+    if (ok || problem) return;
+    const size_t space = what.find(' ');
+    problem =
+        SettingProblem{std::string(what.substr(0, space)), std::string(what.substr(space + 1))};
+  };
   const SkirtSettings& s = settings.skirt;
   Require(s.rim_radius > 0, "skirt.rim_radius must be > 0");
   Require(s.volume > 0, "skirt.volume must be > 0");
@@ -80,10 +84,17 @@ MatingMonitor::MatingMonitor(const MatingSettings& settings) : settings_(setting
   Require(settings.seal_loss_fraction > 0 && settings.seal_loss_fraction <= 1,
           "seal_loss_fraction must be in (0, 1]");
   Require(settings.hatch_time >= 0, "hatch_time must be >= 0");
-  Require(settings.rescuees >= 0, "rescuees must be >= 0");
+  Require(settings.rescuees >= 0 && settings.rescuees <= 1000, "rescuees must be in [0, 1000]");
   Require(settings.rescuee_mass >= 0, "rescuee_mass must be >= 0");
   Require(settings.transfer_interval > 0, "transfer_interval must be > 0");
   Require(settings.clear_height > 0, "clear_height must be > 0");
+  return problem;
+}
+
+MatingMonitor::MatingMonitor(const MatingSettings& settings) : settings_(settings) {
+  if (const std::optional<SettingProblem> problem = CheckMatingSettings(settings))
+    throw std::invalid_argument("MatingSettings: " + problem->field + " " + problem->message);
+  const SkirtSettings& s = settings.skirt;
   skirt_area_ = M_PI * s.rim_radius * s.rim_radius;
   seal_.water_volume = s.volume;
   phase_time_.fill(-1.0);

@@ -65,7 +65,7 @@ SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc) {
   motion.attitude = ss.attitude;
   motion.speed = ss.speed;
   motion.yaw_rate = ss.yaw_rate;
-  if (ss.mode == "resting") {
+  if (ss.mode == SubmarineMode::kResting) {
     // On the bed: the lowest point of the listed, trimmed capsule touches the seabed.
     const Matrix3 R_NS = RotationFromEuler(ss.attitude);
     const Vector3 axis_ned = R_NS.col(0);
@@ -84,7 +84,7 @@ void DockingWorld::AddSubmarine(const Scenario& sc, const Matrix3& R_WS_sub,
   sub_info.m_startWorldTransform = ToTransform(R_WS_sub, p_W_sub);
   sub_info.m_friction = btScalar(0.8);
   sub_body = std::make_unique<btRigidBody>(sub_info);
-  if (ss.mode == "moving") {
+  if (ss.mode == SubmarineMode::kMoving) {
     sub_body->setCollisionFlags(sub_body->getCollisionFlags() |
                                 btCollisionObject::CF_KINEMATIC_OBJECT);
     sub_body->setActivationState(DISABLE_DEACTIVATION);

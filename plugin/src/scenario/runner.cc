@@ -298,9 +298,17 @@ void ScenarioRunner::ApplyTimeline() {
         trim_->SetManual(e.name, e.value);
         break;
       case TimelineEntry::Kind::kMating:
-        if (e.action == "dewater") mating_->RequestDewater(time_);
-        if (e.action == "transfer") mating_->RequestTransfer(time_);
-        if (e.action == "flood") mating_->RequestFlood(time_);
+        switch (e.action) {
+          case MatingAction::kDewater:
+            mating_->RequestDewater(time_);
+            break;
+          case MatingAction::kTransfer:
+            mating_->RequestTransfer(time_);
+            break;
+          case MatingAction::kFlood:
+            mating_->RequestFlood(time_);
+            break;
+        }
         break;
       case TimelineEntry::Kind::kCurrent: {
         CurrentSettings current = water_->settings().current;
@@ -317,7 +325,7 @@ void ScenarioRunner::ApplyTimeline() {
 }
 
 void ScenarioRunner::MoveSubmarine() {
-  if (scenario_.submarine.mode != "moving") return;
+  if (scenario_.submarine.mode != SubmarineMode::kMoving) return;
   // Heun step of the thesis model, then the kinematic body's pose for the end of the substep;
   // Bullet derives its velocity from the change (btRigidBody::saveKinematicState).
   sub_model_->Step(substep_);

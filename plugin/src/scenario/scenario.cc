@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
 
 #include "avalon/error.h"
 #include "internal/config_reader.h"
@@ -43,8 +47,12 @@ MatingPhase Phase(const ConfigTable& t, std::string_view key) {
 }
 
 void ReadSubmarine(const ConfigTable& t, SubmarineSpec* sub) {
-  sub->mode = t.GetString("mode", sub->mode);
-  if (sub->mode != "resting" && sub->mode != "moving") {
+  const std::string mode = t.GetString("mode", "resting");
+  if (mode == "resting") {
+    sub->mode = SubmarineMode::kResting;
+  } else if (mode == "moving") {
+    sub->mode = SubmarineMode::kMoving;
+  } else {
     t.Fail("mode", "must be \"resting\" or \"moving\"");
   }
   sub->length = t.GetPositive("length", sub->length);
@@ -109,39 +117,50 @@ void ReadDsrv(const ConfigTable& t, const std::filesystem::path& directory, Dsrv
 }
 
 void ReadMating(const ConfigTable& t, MatingSettings* m) {
-  if (std::optional<ConfigTable> s = t.FindTable("skirt")) {
+  // Types here; ranges in one place, CheckMatingSettings (mating.h), reported at the file's key.
+  const std::optional<ConfigTable> s = t.FindTable("skirt");
+  if (s) {
     SkirtSettings& k = m->skirt;
-    k.rim_radius = s->GetPositive("rim_radius", k.rim_radius);
-    k.volume = s->GetPositive("volume", k.volume);
-    k.pump_rate = s->GetPositive("pump_rate", k.pump_rate);
-    k.pump_time_constant = s->GetPositive("pump_time_constant", k.pump_time_constant);
-    k.discharge_coefficient = s->GetPositive("discharge_coefficient", k.discharge_coefficient);
-    if (k.discharge_coefficient > 1) s->Fail("discharge_coefficient", "must be <= 1");
-    k.gasket_compliance = s->GetNonNegative("gasket_compliance", k.gasket_compliance);
-    k.residual_gap = s->GetNonNegative("residual_gap", k.residual_gap);
-    k.flood_valve_area = s->GetPositive("flood_valve_area", k.flood_valve_area);
+    k.rim_radius = s->GetDouble("rim_radius", k.rim_radius);
+    k.volume = s->GetDouble("volume", k.volume);
+    k.pump_rate = s->GetDouble("pump_rate", k.pump_rate);
+    k.pump_time_constant = s->GetDouble("pump_time_constant", k.pump_time_constant);
+    k.discharge_coefficient = s->GetDouble("discharge_coefficient", k.discharge_coefficient);
+    k.gasket_compliance = s->GetDouble("gasket_compliance", k.gasket_compliance);
+    k.residual_gap = s->GetDouble("residual_gap", k.residual_gap);
+    k.flood_valve_area = s->GetDouble("flood_valve_area", k.flood_valve_area);
     s->CheckNoUnknownKeys();
   }
   m->tilt_tolerance = Angle(t, "tilt_tolerance_deg", m->tilt_tolerance);
-  if (!(m->tilt_tolerance > 0)) t.Fail("tilt_tolerance_deg", "must be > 0");
-  m->offset_tolerance = t.GetPositive("offset_tolerance", m->offset_tolerance);
-  m->seat_hold_time = t.GetNonNegative("seat_hold_time", m->seat_hold_time);
-  m->contact_loss_time = t.GetNonNegative("contact_loss_time", m->contact_loss_time);
-  m->hard_landing_speed = t.GetPositive("hard_landing_speed", m->hard_landing_speed);
-  m->seat_timeout = t.GetPositive("seat_timeout", m->seat_timeout);
-  m->dewater_stall_time = t.GetPositive("dewater_stall_time", m->dewater_stall_time);
-  m->imposed_gap = t.GetNonNegative("imposed_gap", m->imposed_gap);
-  m->seal_loss_fraction = t.GetPositive("seal_loss_fraction", m->seal_loss_fraction);
-  if (m->seal_loss_fraction > 1) t.Fail("seal_loss_fraction", "must be <= 1");
+  m->offset_tolerance = t.GetDouble("offset_tolerance", m->offset_tolerance);
+  m->seat_hold_time = t.GetDouble("seat_hold_time", m->seat_hold_time);
+  m->contact_loss_time = t.GetDouble("contact_loss_time", m->contact_loss_time);
+  m->hard_landing_speed = t.GetDouble("hard_landing_speed", m->hard_landing_speed);
+  m->seat_timeout = t.GetDouble("seat_timeout", m->seat_timeout);
+  m->dewater_stall_time = t.GetDouble("dewater_stall_time", m->dewater_stall_time);
+  m->imposed_gap = t.GetDouble("imposed_gap", m->imposed_gap);
+  m->seal_loss_fraction = t.GetDouble("seal_loss_fraction", m->seal_loss_fraction);
   m->automatic = t.GetBool("automatic", m->automatic);
-  m->hatch_time = t.GetNonNegative("hatch_time", m->hatch_time);
+  m->hatch_time = t.GetDouble("hatch_time", m->hatch_time);
+  // Saturated into an int; the range is CheckMatingSettings's.
   const std::int64_t rescuees = t.GetInt("rescuees", m->rescuees);
-  if (rescuees < 0 || rescuees > 1000) t.Fail("rescuees", "must be in [0, 1000]");
-  m->rescuees = int(rescuees);
-  m->rescuee_mass = t.GetNonNegative("rescuee_mass", m->rescuee_mass);
-  m->transfer_interval = t.GetPositive("transfer_interval", m->transfer_interval);
-  m->clear_height = t.GetPositive("clear_height", m->clear_height);
+  m->rescuees = int(std::clamp<std::int64_t>(rescuees, std::numeric_limits<int>::min(),
+                                             std::numeric_limits<int>::max()));
+  m->rescuee_mass = t.GetDouble("rescuee_mass", m->rescuee_mass);
+  m->transfer_interval = t.GetDouble("transfer_interval", m->transfer_interval);
+  m->clear_height = t.GetDouble("clear_height", m->clear_height);
   t.CheckNoUnknownKeys();
+  if (const std::optional<SettingProblem> problem = CheckMatingSettings(*m)) {
+    const std::string& field = problem->field;
+    constexpr std::string_view kSkirt = "skirt.";
+    if (field.compare(0, kSkirt.size(), kSkirt) == 0) {
+      const std::string key = field.substr(kSkirt.size());
+      if (s) s->Fail(key, problem->message);
+      t.Fail(field, problem->message);
+    }
+    // The file gives the tilt tolerance in degrees.
+    t.Fail(field == "tilt_tolerance" ? "tilt_tolerance_deg" : field, problem->message);
+  }
 }
 
 void ReadAutopilot(const ConfigTable& t, AutopilotSettings* a) {
@@ -221,16 +240,22 @@ TimelineEntry ReadEntry(const ConfigTable& t, const SubmarineSpec& sub) {
     if (e.value < 0 || e.value > 1) t.Fail("value", "must be in [0, 1]");
   } else if (command == "mating") {
     e.kind = TimelineEntry::Kind::kMating;
-    e.action = t.GetString("action");
-    if (e.action != "dewater" && e.action != "transfer" && e.action != "flood") {
-      t.Fail("action", "unknown mating action '" + e.action + "' (dewater, transfer, flood)");
+    const std::string action = t.GetString("action");
+    if (action == "dewater") {
+      e.action = MatingAction::kDewater;
+    } else if (action == "transfer") {
+      e.action = MatingAction::kTransfer;
+    } else if (action == "flood") {
+      e.action = MatingAction::kFlood;
+    } else {
+      t.Fail("action", "unknown mating action '" + action + "' (dewater, transfer, flood)");
     }
   } else if (command == "current") {
     e.kind = TimelineEntry::Kind::kCurrent;
     e.velocity_ned = t.GetVector3("velocity_ned");
   } else if (command == "submarine") {
     e.kind = TimelineEntry::Kind::kSubmarine;
-    if (sub.mode != "moving") t.Fail("command", "the submarine is not \"moving\"");
+    if (sub.mode != SubmarineMode::kMoving) t.Fail("command", "the submarine is not \"moving\"");
     e.speed = t.GetDouble("speed");
     e.yaw_rate = Angle(t, "yaw_rate_deg", 0);
   } else {

@@ -24,6 +24,7 @@
 
 #include <array>
 #include <cstdarg>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -82,11 +83,23 @@ struct MatingSettings {
   /// Run the procedure by itself: dewater once seated, open hatches, transfer, flood, release.
   bool automatic = true;
   double hatch_time = 20.0;        ///< SEALED to TRANSFER: drain the trunk, open hatches [s]
-  int rescuees = 24;               ///< people to take off (DSRV capacity 24)
+  int rescuees = 24;               ///< people to take off (DSRV capacity 24), [0, 1000]
   double rescuee_mass = 80.0;      ///< each [kg]
   double transfer_interval = 5.0;  ///< one person through the hatch every [s]
   double clear_height = 0.5;       ///< rim this far above the seat counts as lifted clear [m]
 };
+
+/// A setting outside its range: `field` as MatingSettings names it ("rescuees",
+/// "skirt.rim_radius"), `message` what it must be ("must be in [0, 1000]").
+struct SettingProblem {
+  std::string field;
+  std::string message;
+};
+
+/// The first field of `settings` outside its range, or nullopt. This is the one statement of the
+/// mating limits: MatingMonitor's constructor throws on it, and the scenario reader reports it at
+/// the file's line and field.
+std::optional<SettingProblem> CheckMatingSettings(const MatingSettings& settings);
 
 /// What the monitor reads each substep, in W.
 struct MatingGeometry {
@@ -132,8 +145,8 @@ double OrificeFlow(double discharge_coefficient, double area, double pressure_di
 
 class MatingMonitor {
  public:
-  /// Throws std::invalid_argument for non-positive radii, volumes, rates or times, or negative
-  /// gaps and tolerances.
+  /// Throws std::invalid_argument naming the field for a setting outside its range
+  /// (CheckMatingSettings).
   explicit MatingMonitor(const MatingSettings& settings);
 
   /// Advances the monitor by dt [s] at time `time` [s] (the end of the substep). Never throws

@@ -32,19 +32,24 @@ struct SeatSpec {
   double radius = 0.85;  ///< seat face [m], > skirt rim radius
 };
 
+/// How the submarine moves (the file's `mode = "resting"` or `"moving"`).
+enum class SubmarineMode {
+  kResting,  ///< a static body on the seabed
+  kMoving,   ///< a kinematic body under SubmarineModel
+};
+
 struct SubmarineSpec {
-  /// "resting": a static body on the seabed; "moving": a kinematic body under SubmarineModel.
-  std::string mode = "resting";
+  SubmarineMode mode = SubmarineMode::kResting;
   double length = 110.3;    ///< hull [m] (688 class, vehicle-data.md §3.3)
   double diameter = 10.06;  ///< hull [m] (688 class beam)
   /// Sail box, length/breadth/height [m], and its centre from O [m], S (tools/make_assets).
   Vector3 sail_size = Vector3(13.0, 2.6, 7.0);
   Vector3 sail_position = Vector3(20.5, 0, -7.6);
-  Vector3 position_ned = Vector3(0, 0, 0);  ///< O [m]; for "resting" the depth is set on the bed
+  Vector3 position_ned = Vector3(0, 0, 0);  ///< O [m]; when resting the depth is set on the bed
   EulerAngles attitude;                     ///< list φ, trim θ, heading ψ [rad]
-  SubmarineModelSettings model;             ///< for "moving"
-  double speed = 0;                         ///< initial u for "moving" [m/s]
-  double yaw_rate = 0;                      ///< initial r for "moving" [rad/s]
+  SubmarineModelSettings model;             ///< when moving
+  double speed = 0;                         ///< initial u when moving [m/s]
+  double yaw_rate = 0;                      ///< initial r when moving [rad/s]
   std::vector<SeatSpec> seats{SeatSpec{}};
 };
 
@@ -67,6 +72,10 @@ struct DsrvSpec {
   Vector3 ballast = Vector3(0, 0, 0.5);       ///< variable ballast passed to the submarine [m], S
   double friction = 0.6;
 };
+
+/// A mating command of the timeline (`action = "dewater"`, `"transfer"` or `"flood"`): the
+/// MatingMonitor request of the same name.
+enum class MatingAction { kDewater, kTransfer, kFlood };
 
 /// One entry of the timeline, applied at the first substep at or after `time`.
 struct TimelineEntry {
@@ -95,9 +104,9 @@ struct TimelineEntry {
   bool athwartships = false;
   std::string name;  ///< actuator for kThruster / kTrim
   double value = 0;
-  std::string action;                      ///< for kMating
-  Vector3 velocity_ned = Vector3::Zero();  ///< for kCurrent
-  double speed = 0, yaw_rate = 0;          ///< for kSubmarine
+  MatingAction action = MatingAction::kDewater;  ///< for kMating
+  Vector3 velocity_ned = Vector3::Zero();        ///< for kCurrent
+  double speed = 0, yaw_rate = 0;                ///< for kSubmarine
 };
 
 /// Pass/fail: every stated criterion must hold.
