@@ -1,7 +1,22 @@
 # The renderer (avalon_render), the headless scenario runner (avalon-sim) and the docking demo
 # (avalon-demo). The demo depends on the library, never the other way round.
+add_subdirectory(output)
 add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(manoeuvre)
 add_subdirectory(app)
 add_subdirectory(dis_tool)
+
+# Outputs that never lie: a full disk, an unwritable folder, a disk that fills mid-run, a video
+# ffmpeg cannot finish (demo/output/output_safety_test.sh says what each checks).
+if(AVALON_BUILD_TESTS)
+  foreach(mode full-disk unwritable file-limit video-fails complete)
+    add_test(NAME OutputSafety.${mode}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output/output_safety_test.sh ${mode}
+              $<TARGET_FILE:avalon-sim> $<TARGET_FILE:avalon-demo>
+              ${PROJECT_SOURCE_DIR}/assets/scenarios/aligned_approach.toml
+              ${CMAKE_CURRENT_BINARY_DIR}/output_safety_${mode})
+    set_tests_properties(OutputSafety.${mode} PROPERTIES TIMEOUT 300
+      SKIP_REGULAR_EXPRESSION "SKIPPED:")
+  endforeach()
+endif()

@@ -15,7 +15,6 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -33,6 +32,7 @@
 #include "avalon/scenario/scenario.h"
 #include "demo_scene.h"
 #include "demo_session.h"
+#include "output/safe_output.h"
 #include "render/camera.h"
 #include "render/controls.h"
 #include "render/image_io.h"
@@ -194,11 +194,13 @@ float UiScale(const Options& o, int height) {
   return std::clamp(float(height) / 720.0f, 0.75f, 2.0f);
 }
 
+// Every output is written under a temporary name and renamed when complete
+// (output/safe_output.h): a failure throws OutputError, and main() exits with status 2.
 void WriteOutputs(const avalon::ScenarioSummary& summary, const fs::path& summary_path,
                   bool quiet) {
-  std::ofstream out(summary_path);
-  avalon::WriteSummary(summary, out);
-  if (!out) throw std::runtime_error("cannot write the summary to " + summary_path.string());
+  avalon::OutputFile out(summary_path);
+  avalon::WriteSummary(summary, out.stream());
+  out.Commit();
   if (!quiet) avalon::WriteSummary(summary, std::cout);
 }
 
@@ -236,9 +238,8 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   const double duration = scenario.duration;
   const double seabed_depth = scenario.seabed_depth;
   avalon::DemoSession session(std::move(scenario));
-  std::ofstream telemetry(out_dir / "telemetry.csv", std::ios::binary);
-  if (!telemetry) throw std::runtime_error("cannot write " + (out_dir / "telemetry.csv").string());
-  session.runner().SetTelemetry(&telemetry);
+  avalon::OutputFile telemetry(out_dir / "telemetry.csv");
+  session.runner().SetTelemetry(&telemetry.stream());
   std::unique_ptr<DisSender> dis;
   if (o.dis_send) dis = std::make_unique<DisSender>(o);
 
@@ -335,9 +336,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   if (writer) writer->Close();
   const double wall = WallSeconds() - wall_start;
   if (!o.quiet) progress.Finish(wall);
-  telemetry.flush();
-  if (!telemetry)
-    throw std::runtime_error("writing " + (out_dir / "telemetry.csv").string() + " failed");
+  telemetry.Commit();
   const avalon::ScenarioSummary summary = session.runner().Summary();
   WriteOutputs(summary, out_dir / "summary.txt", o.quiet);
 
@@ -423,12 +422,10 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
     session = std::make_unique<avalon::DemoSession>(std::move(scenario));
     X_W_submarine = session->SubmarineMeshPose();
   }
-  std::ofstream telemetry;
+  std::optional<avalon::OutputFile> telemetry;
   if (session) {
-    telemetry.open(out_dir / "telemetry.csv", std::ios::binary);
-    if (!telemetry)
-      throw std::runtime_error("cannot write " + (out_dir / "telemetry.csv").string());
-    session->runner().SetTelemetry(&telemetry);
+    telemetry.emplace(out_dir / "telemetry.csv");
+    session->runner().SetTelemetry(&telemetry->stream());
   }
   std::unique_ptr<DisSender> dis;
   if (o.dis_send && session) dis = std::make_unique<DisSender>(o);
@@ -506,6 +503,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
   }
   if (dis && session) dis->Deactivate(session->runner().time());
   if (!session) return 0;
+  telemetry->Commit();
   if (!summary) {
     summary = session->runner().Summary();
     WriteOutputs(*summary, out_dir / "summary.txt", o.quiet);

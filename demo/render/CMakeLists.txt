@@ -29,7 +29,7 @@ avalon_set_warnings(avalon_render)
 target_include_directories(avalon_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(avalon_render
   PUBLIC avalon::avalon Eigen3::Eigen PkgConfig::IMGUI
-  PRIVATE assimp::assimp PkgConfig::OSMESA PkgConfig::GLFW3 PkgConfig::STB)
+  PRIVATE avalon_demo_output assimp::assimp PkgConfig::OSMESA PkgConfig::GLFW3 PkgConfig::STB)
 
 # Renders the docking scene from assets/meshes/ in every view, to PNGs, for a visual check.
 add_executable(avalon-render-preview preview_main.cc)

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "output/safe_output.h"
 #include "render/image_io.h"
 
 extern char** environ;
@@ -82,6 +83,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   }
   format_ = mp4 ? VideoFormat::kMp4 : VideoFormat::kGif;
   output_ = path;
+  partial_ = PartialPath(path).string();
+  // ffmpeg cannot say why it could not open its output: a folder that takes no file is found here.
+  { OutputFile probe(partial_); }
   // A socket rather than a pipe: send() with MSG_NOSIGNAL reports a dead ffmpeg as EPIPE instead
   // of raising SIGPIPE in the whole program.
   int fds[2];
@@ -90,17 +94,19 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   }
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   const std::string rate = std::to_string(fps);
-  std::vector<std::string> args = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-nostdin", "-y",
-                                   "-f",     "rawvideo",     "-pix_fmt",  "rgba",  "-s",       size,
-                                   "-r",     rate,           "-i",        "pipe:0"};
+  // -xerror: a failed write (a full disk) is an exit status, not only a message.
+  std::vector<std::string> args = {"ffmpeg",  "-hide_banner", "-loglevel", "error",    "-nostdin",
+                                   "-xerror", "-y",           "-f",        "rawvideo", "-pix_fmt",
+                                   "rgba",    "-s",           size,        "-r",       rate,
+                                   "-i",      "pipe:0"};
   if (mp4) {
     // yuv420p needs even dimensions; the pad adds at most one row or column.
     args.insert(args.end(),
                 {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast",
-                 "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart", path});
+                 "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart", partial_});
   } else {
     args.insert(args.end(),
-                {"-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse", path});
+                {"-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse", partial_});
   }
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -124,11 +130,13 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
 }
 
 VideoWriter::~VideoWriter() {
-  try {
-    Close();
-  } catch (const std::exception&) {
-    // Destructors do not throw; call Close() to see the error.
+  if (fd_ >= 0) close(fd_);
+  if (pid_ > 0) {
+    int status = 0;
+    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
   }
+  if (!partial_.empty()) RemovePartial(partial_);
 }
 
 void VideoWriter::Write(const Frame& frame) {
@@ -156,6 +164,8 @@ void VideoWriter::Write(const Frame& frame) {
       int status = 0;
       waitpid(pid_, &status, 0);
       pid_ = -1;
+      RemovePartial(partial_);
+      partial_.clear();
       throw std::runtime_error(output_ + ": ffmpeg stopped reading frames (" + reason + "; " +
                                ExitMessage(status) + ")");
     }
@@ -176,8 +186,15 @@ void VideoWriter::Close() {
     }
     pid_ = -1;
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      RemovePartial(partial_);
+      partial_.clear();
       throw std::runtime_error(output_ + ": " + ExitMessage(status));
     }
+  }
+  if (!partial_.empty()) {
+    const std::string partial = partial_;
+    partial_.clear();
+    CommitPartial(partial, output_);
   }
 }
 

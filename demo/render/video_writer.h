@@ -26,6 +26,8 @@ class VideoWriter {
   /// the output cannot be created or ffmpeg cannot be started.
   VideoWriter(const std::string& path, int width, int height, double fps,
               bool force_png_frames = false);
+  /// Without Close(): stops ffmpeg and removes the partial video (an unfinished run leaves no
+  /// video that looks complete).
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
@@ -33,18 +35,20 @@ class VideoWriter {
   /// Appends a frame of the opened size. Throws std::runtime_error if the size differs or
   /// ffmpeg stopped accepting data (its exit status is in the message).
   void Write(const Frame& frame);
-  /// Finishes the file and waits for ffmpeg. Throws std::runtime_error if ffmpeg failed.
-  /// Called by the destructor (which swallows errors) if not called before.
+  /// Finishes the file, waits for ffmpeg and, if it succeeded, renames the video from its
+  /// partial name (output/safe_output.h) to output(). Throws std::runtime_error (an OutputError
+  /// for the rename) if ffmpeg failed, and leaves nothing under output().
   void Close();
 
   VideoFormat format() const { return format_; }
-  /// The file or directory being written.
+  /// The file or directory being written (an MP4 or GIF appears under this name at Close()).
   const std::string& output() const { return output_; }
   int frames_written() const { return frames_; }
 
  private:
   VideoFormat format_;
   std::string output_;
+  std::string partial_;  ///< what ffmpeg writes until Close() renames it to output_
   int width_;
   int height_;
   int frames_ = 0;

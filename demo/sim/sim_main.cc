@@ -3,11 +3,12 @@
 //   avalon-sim assets/scenarios/aligned_approach.toml --telemetry out.csv --summary out.txt
 //
 // Exit status: 0 when every pass/fail criterion of the scenario holds, 1 when the scenario
-// fails, 2 for bad input (a malformed scenario or vehicle file, an unwritable output).
+// fails, 2 for bad input (a malformed scenario or vehicle file) or an output it could not write
+// (an unwritable folder, a full disk). An output appears under its name only when complete.
 #include <cstdio>
 #include <exception>
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,7 @@
 #include "avalon/error.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/scenario/scenario.h"
+#include "output/safe_output.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -41,34 +43,26 @@ int main(int argc, char** argv) {
     avalon::Scenario scenario = avalon::LoadScenario(scenario_path);
     if (duration > 0) scenario.duration = duration;
     avalon::ScenarioRunner runner(std::move(scenario));
-    std::ofstream telemetry;
+    // Each output under a temporary name until complete (output/safe_output.h).
+    std::optional<avalon::OutputFile> telemetry;
     if (!telemetry_path.empty()) {
-      telemetry.open(telemetry_path, std::ios::binary);
-      if (!telemetry) {
-        std::cerr << "avalon-sim: cannot write telemetry to " << telemetry_path << "\n";
-        return 2;
-      }
-      runner.SetTelemetry(&telemetry);
+      telemetry.emplace(telemetry_path);
+      runner.SetTelemetry(&telemetry->stream());
     }
+    std::optional<avalon::OutputFile> summary_file;
+    if (!summary_path.empty()) summary_file.emplace(summary_path);
     runner.Run();
     const avalon::ScenarioSummary summary = runner.Summary();
+    if (telemetry) telemetry->Commit();
+    if (summary_file) {
+      avalon::WriteSummary(summary, summary_file->stream());
+      summary_file->Commit();
+    }
     if (!quiet) avalon::WriteSummary(summary, std::cout);
-    if (!summary_path.empty()) {
-      std::ofstream out(summary_path);
-      if (!out) {
-        std::cerr << "avalon-sim: cannot write the summary to " << summary_path << "\n";
-        return 2;
-      }
-      avalon::WriteSummary(summary, out);
-    }
-    if (telemetry.is_open()) {
-      telemetry.flush();
-      if (!telemetry) {
-        std::cerr << "avalon-sim: writing " << telemetry_path << " failed\n";
-        return 2;
-      }
-    }
     return summary.passed ? 0 : 1;
+  } catch (const avalon::OutputError& e) {
+    std::cerr << "avalon-sim: " << e.what() << "\n";
+    return 2;
   } catch (const avalon::ConfigError& e) {
     std::cerr << "avalon-sim: " << e.what() << "\n";
     return 2;
