@@ -20,3 +20,16 @@ if(AVALON_BUILD_TESTS)
       SKIP_REGULAR_EXPRESSION "SKIPPED:")
   endforeach()
 endif()
+
+# Determinism across front ends: avalon-sim and the headless demo write identical telemetry.
+if(AVALON_BUILD_TESTS)
+  foreach(scenario aligned_approach cross_current)
+    add_test(NAME Determinism.SimAndHeadlessDemoWriteIdenticalTelemetry.${scenario}
+      COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:avalon-sim> -DDEMO=$<TARGET_FILE:avalon-demo>
+              -DSCENARIO=${PROJECT_SOURCE_DIR}/assets/scenarios/${scenario}.toml
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism_${scenario}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.cmake)
+    set_tests_properties(Determinism.SimAndHeadlessDemoWriteIdenticalTelemetry.${scenario}
+      PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()
