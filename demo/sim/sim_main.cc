@@ -4,12 +4,13 @@
 //   avalon-sim assets/scenarios/aligned_approach.toml --plots plots/   # PNG plots of the run
 //
 // Exit status: 0 when every pass/fail criterion of the scenario holds, 1 when the scenario
-// fails, 2 for bad input (a malformed scenario or vehicle file, an unwritable output).
+// fails, 2 for bad input (a malformed scenario or vehicle file) or an output it could not write
+// (an unwritable folder, a full disk). An output appears under its name only when complete.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@
 #include "avalon/error.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/scenario/scenario.h"
+#include "output/safe_output.h"
 #include "plots.h"
 
 int main(int argc, char** argv) {
@@ -49,7 +51,6 @@ int main(int argc, char** argv) {
     avalon::Scenario scenario = avalon::LoadScenario(scenario_path);
     if (duration > 0) scenario.duration = duration;
     avalon::ScenarioRunner runner(std::move(scenario));
-    std::ofstream telemetry;
     if (!plots_dir.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(plots_dir, ec);
@@ -60,52 +61,37 @@ int main(int argc, char** argv) {
       if (telemetry_path.empty()) {
         telemetry_path = (std::filesystem::path(plots_dir) / "telemetry.csv").string();
       }
-    }
-    if (!telemetry_path.empty()) {
-      telemetry.open(telemetry_path, std::ios::binary);
-      if (!telemetry) {
-        std::cerr << "avalon-sim: cannot write telemetry to " << telemetry_path << "\n";
-        return 2;
+      if (summary_path.empty()) {
+        summary_path = (std::filesystem::path(plots_dir) / "summary.txt").string();
       }
-      runner.SetTelemetry(&telemetry);
     }
+    // Each output under a temporary name until complete (output/safe_output.h).
+    std::optional<avalon::OutputFile> telemetry;
+    if (!telemetry_path.empty()) {
+      telemetry.emplace(telemetry_path);
+      runner.SetTelemetry(&telemetry->stream());
+    }
+    std::optional<avalon::OutputFile> summary_file;
+    if (!summary_path.empty()) summary_file.emplace(summary_path);
     runner.Run();
     const avalon::ScenarioSummary summary = runner.Summary();
+    if (telemetry) telemetry->Commit();
+    if (summary_file) {
+      avalon::WriteSummary(summary, summary_file->stream());
+      summary_file->Commit();
+    }
     if (!quiet) avalon::WriteSummary(summary, std::cout);
-    if (!summary_path.empty()) {
-      std::ofstream out(summary_path);
-      if (!out) {
-        std::cerr << "avalon-sim: cannot write the summary to " << summary_path << "\n";
-        return 2;
-      }
-      avalon::WriteSummary(summary, out);
-    }
-    if (telemetry.is_open()) {
-      telemetry.flush();
-      if (!telemetry) {
-        std::cerr << "avalon-sim: writing " << telemetry_path << " failed\n";
-        return 2;
-      }
-      telemetry.close();
-    }
     if (!plots_dir.empty()) {
       // The plots take their phase times from the summary's events.
-      std::string plot_summary = summary_path;
-      if (plot_summary.empty()) {
-        plot_summary = (std::filesystem::path(plots_dir) / "summary.txt").string();
-        std::ofstream out(plot_summary);
-        avalon::WriteSummary(summary, out);
-        if (!out) {
-          std::cerr << "avalon-sim: cannot write the summary to " << plot_summary << "\n";
-          return 2;
-        }
-      }
       for (const std::string& png :
-           avalon::WritePlots(telemetry_path, plot_summary, plots_dir, summary.name)) {
+           avalon::WritePlots(telemetry_path, summary_path, plots_dir, summary.name)) {
         std::cerr << "avalon-sim: plot " << png << "\n";
       }
     }
     return summary.passed ? 0 : 1;
+  } catch (const avalon::OutputError& e) {
+    std::cerr << "avalon-sim: " << e.what() << "\n";
+    return 2;
   } catch (const avalon::ConfigError& e) {
     std::cerr << "avalon-sim: " << e.what() << "\n";
     return 2;
