@@ -14,6 +14,7 @@ option(AVALON_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(AVALON_BUILD_DEMO "Build the docking demo and avalon-sim" ${PROJECT_IS_TOP_LEVEL})
 option(AVALON_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(AVALON_BUILD_TOOLS "Build the asset generator" ${PROJECT_IS_TOP_LEVEL})
+option(AVALON_BUILD_FUZZERS "Build the libFuzzer targets, sanitized (clang only; scripts/fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(AvalonBullet)
@@ -27,6 +28,16 @@ if(AVALON_BUILD_TESTS OR AVALON_BUILD_BENCHMARKS)
   enable_testing()
 endif()
 
+# The fuzz build instruments every project source (tests/fuzz/CMakeLists.txt).
+if(AVALON_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AVALON_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(plugin)
 
 if(AVALON_BUILD_TOOLS)
@@ -37,4 +48,7 @@ if(AVALON_BUILD_DEMO)
 endif()
 if(AVALON_BUILD_TESTS OR AVALON_BUILD_BENCHMARKS)
   add_subdirectory(tests)
+endif()
+if(AVALON_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

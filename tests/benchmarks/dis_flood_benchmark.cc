@@ -54,19 +54,23 @@ void BM_PollUnderFlood(benchmark::State& state) {
   UdpSocket sender(tx);
   const auto flood = Flood(listener.frame(), kPerFrame);
   double now = 0;
+  std::uint64_t mark = 0, worked = 0, hits = 0, hit_mark = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    listener.Poll(now);  // drain what is left, untimed
-    listener.Poll(now);
+    worked += listener.statistics().datagrams - mark;  // by the last timed Poll
+    hits += listener.statistics().poll_limit_hits - hit_mark;
+    for (int i = 0; i < 64; ++i) listener.Poll(now);  // drain what is left, untimed
     for (const auto& d : flood) sender.Send(d.data(), d.size());
     now += 1.0 / 60;
+    mark = listener.statistics().datagrams;
+    hit_mark = listener.statistics().poll_limit_hits;
     state.ResumeTiming();
     listener.Poll(now);
   }
-  const DisListener::Statistics& s = listener.statistics();
-  state.counters["datagrams_per_poll"] =
-      benchmark::Counter(double(s.datagrams) / double(3 * state.iterations()));
-  state.counters["limit_hits"] = double(s.poll_limit_hits);
+  worked += listener.statistics().datagrams - mark;
+  hits += listener.statistics().poll_limit_hits - hit_mark;
+  state.counters["datagrams_per_poll"] = double(worked) / double(state.iterations());
+  state.counters["polls_at_limit"] = double(hits) / double(state.iterations());
 }
 BENCHMARK(BM_PollUnderFlood)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMicrosecond);
 
