@@ -56,6 +56,8 @@ if(AVALON_BUILD_TESTS)
   add_subdirectory(docking)
   add_subdirectory(dis)
   add_subdirectory(dis_faults)
+  # Inputs the fuzzers once found faults with (tests/fuzz/, docs/reliability.md).
+  avalon_add_test(avalon_fuzz_regression_tests SOURCES fuzz/regressions_test.cc)
   add_subdirectory(scenario)
   if(TARGET avalon_render)
     add_subdirectory(render)

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -30,6 +31,17 @@ class OffLines {
     std::string text;
     while (std::getline(in_, text)) {
       ++line_;
+      // OFF is text. A NUL or other control byte ends a line for assimp's reader but not for
+      // this scan, so the two would read different meshes (found by fuzz_mesh: assimp then
+      // aborted the process in its triangulation).
+      for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if ((byte < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f') || byte == 0x7F) {
+          char hex[8];
+          std::snprintf(hex, sizeof hex, "0x%02X", unsigned(byte));
+          Fail("text", std::string("control byte ") + hex + " in a text OFF file (binary data?)");
+        }
+      }
       const auto hash = text.find('#');
       if (hash != std::string::npos) text.resize(hash);
       tokens->clear();
