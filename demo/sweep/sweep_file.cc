@@ -80,7 +80,9 @@ std::optional<std::vector<Step>> SplitPath(const std::string& path) {
       const std::size_t close = path.find(']', i);
       if (close == std::string::npos || close == i + 1) return std::nullopt;
       const std::string digits = path.substr(i + 1, close - i - 1);
-      if (digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+      if (digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) {
+        return std::nullopt;
+      }
       step.index = std::stoi(digits);
       i = close + 1;
     }

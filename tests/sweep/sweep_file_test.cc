@@ -172,6 +172,14 @@ values = [0.1]
   EXPECT_EQ(e.line(), 2);
   EXPECT_EQ(e.field(), "dsrv.position_ned[3]");
   EXPECT_NE(std::string(e.what()).find("has 3 elements"), std::string::npos) << e.what();
+  // A malformed path.
+  for (const char* path : {"dsrv..position_ned", "dsrv.position_ned[x]", "dsrv.position_ned[1",
+                           "dsrv.position_ned[99999999999]", ".duration", "duration."}) {
+    e = ErrorOf(std::string("base = \"aligned_approach.toml\"\n[[parameter]]\npath = \"") + path +
+                "\"\nvalues = [0.1]\n");
+    EXPECT_EQ(e.field(), path);
+    EXPECT_NE(std::string(e.what()).find("malformed path"), std::string::npos) << e.what();
+  }
   // A string field is not a number.
   e = ErrorOf(R"(base = "aligned_approach.toml"
 [[parameter]]
