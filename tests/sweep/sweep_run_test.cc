@@ -131,6 +131,30 @@ pid_t RunChildUnder(pid_t root) {
   return -1;
 }
 
+int FailedAttempts(const fs::path& db) {
+  return int(Query(db, "SELECT run FROM attempts WHERE completed = 0").size());
+}
+
+// Kills run children (found by `find`) of the sweep `pid` once a few rows are in, until the
+// database records an attempt whose worker died: a child that had just written its row when it
+// was killed dies having lost nothing, which is no test. Returns false if the sweep ended first.
+template <typename Find>
+bool KillAWorkerMidRun(pid_t pid, const fs::path& db, Find find) {
+  for (int i = 0; i < 6000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (FailedAttempts(db) > 0) return true;
+    if (RowCount(db) < 3) continue;
+    if (waitpid(pid, nullptr, WNOHANG) == pid) return false;
+    const pid_t child = find(pid);
+    if (child <= 0) continue;
+    kill(child, SIGKILL);
+    for (int j = 0; j < 200 && FailedAttempts(db) == 0; ++j) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  return FailedAttempts(db) > 0;
+}
+
 // The table of the sweep on one worker, computed once per test program.
 const std::string& Reference() {
   static const std::string table = [] {
@@ -183,18 +207,20 @@ TEST(SweepRun, UnderMpirunAKilledWorkerLosesOnlyItsRunWhichIsRetried) {
       Spawn({AVALON_MPIRUN, "-np", "3", "--oversubscribe", AVALON_SWEEP_EXE, kSweep, "--out",
              out.string(), "--no-plot"},
             out / "log.txt", {"OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"});
-  bool killed = false;
-  for (int i = 0; i < 3000 && !killed; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (RowCount(out / "results.db") < 3) continue;
-    const pid_t child = RunChildUnder(pid);
-    if (child > 0) killed = kill(child, SIGKILL) == 0;
-  }
-  ASSERT_TRUE(killed) << Read(out / "log.txt");
+  ASSERT_TRUE(KillAWorkerMidRun(pid, out / "results.db", RunChildUnder)) << Read(out / "log.txt");
   ASSERT_EQ(Wait(pid), 0) << Read(out / "log.txt");
   EXPECT_NE(Read(out / "log.txt").find("killed by signal 9; retrying"), std::string::npos);
   EXPECT_EQ(Read(out / "results.csv"), one);
-  EXPECT_EQ(Query(out / "results.db", "SELECT run FROM attempts WHERE completed = 0").size(), 1u);
+  // Each death cost one attempt, and each was retried.
+  const int failed = FailedAttempts(out / "results.db");
+  EXPECT_GE(failed, 1);
+  const std::string log = Read(out / "log.txt");
+  int retries = 0;
+  for (std::size_t at = log.find("; retrying"); at != std::string::npos;
+       at = log.find("; retrying", at + 1)) {
+    ++retries;
+  }
+  EXPECT_EQ(retries, failed);
 #endif
 }
 
@@ -204,21 +230,23 @@ TEST(SweepRun, AKilledWorkerLosesOnlyItsRunWhichIsRetried) {
   const pid_t pid =
       Spawn({AVALON_SWEEP_EXE, kSweep, "--out", out.string(), "--no-plot", "--workers", "2"},
             out / "log.txt");
-  // Kill a worker that has been running a while (mid-run), after a few rows are in.
-  bool killed = false;
-  for (int i = 0; i < 2000 && !killed; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (RowCount(out / "results.db") < 3) continue;
-    const std::vector<pid_t> children = Children(pid);
-    if (children.empty()) continue;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    killed = kill(children.front(), SIGKILL) == 0;
-  }
-  ASSERT_TRUE(killed);
+  ASSERT_TRUE(KillAWorkerMidRun(pid, out / "results.db", [](pid_t p) {
+    const std::vector<pid_t> children = Children(p);
+    return children.empty() ? pid_t(-1) : children.front();
+  })) << Read(out / "log.txt");
   ASSERT_EQ(Wait(pid), 0) << Read(out / "log.txt");
   EXPECT_NE(Read(out / "log.txt").find("killed by signal 9; retrying"), std::string::npos);
   EXPECT_EQ(Read(out / "results.csv"), one);
-  EXPECT_EQ(Query(out / "results.db", "SELECT run FROM attempts WHERE completed = 0").size(), 1u);
+  // Each death cost one attempt, and each was retried.
+  const int failed = FailedAttempts(out / "results.db");
+  EXPECT_GE(failed, 1);
+  const std::string log = Read(out / "log.txt");
+  int retries = 0;
+  for (std::size_t at = log.find("; retrying"); at != std::string::npos;
+       at = log.find("; retrying", at + 1)) {
+    ++retries;
+  }
+  EXPECT_EQ(retries, failed);
 }
 
 TEST(SweepRun, AResumedSweepSimulatesEachRunOnce) {
