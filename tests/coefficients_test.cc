@@ -61,6 +61,23 @@ TEST(CoefficientNames, LinearAndCrossTermsMultiplyTheirVelocities) {
   EXPECT_DOUBLE_EQ(Evaluate(Parse("Zuuds").term, kNu, kControls), 1.5 * 1.5 * -0.2);
 }
 
+TEST(CoefficientNames, ShortFormFinLiftReversesAstern) {
+  // A fin's lift goes with the dynamic pressure ½ρ·u|u|: astern, the same deflection pushes the
+  // other way, as the long form (zds) and ControlSurface have it. Exact in any precision.
+  Vector6 ahead = Vector6::Zero(), astern = Vector6::Zero();
+  ahead[kSurge] = 1.5;
+  astern[kSurge] = -1.5;
+  for (const char* name : {"Yuudr", "Zuuds", "Muuds", "Nuudr", "Kuudr", "Zuudb"}) {
+    const HydroTerm term = Parse(name).term;
+    const double f_ahead = Evaluate(term, ahead, kControls);
+    EXPECT_NE(f_ahead, 0.0) << name;
+    EXPECT_DOUBLE_EQ(Evaluate(term, astern, kControls), -f_ahead) << name;
+  }
+  // The long form with an explicit uu says the same.
+  EXPECT_DOUBLE_EQ(Evaluate(Parse("Zuuds").term, astern, kControls),
+                   Evaluate(Parse("zds").term, astern, kControls));
+}
+
 TEST(CoefficientNames, ThesisLongFormCarriesTheForwardSpeed) {
   // Zehner (1993) Appendix C: zw*u*w, mq*u*q, nr*u*r, yvq*v*q, xqq*q², zds*u*|u|*ds, xres.
   EXPECT_DOUBLE_EQ(Evaluate(Parse("zw").term, kNu, kControls), 1.5 * 0.2);

@@ -9,6 +9,7 @@
 
 #include "avalon/coefficients.h"
 #include "avalon/effector.h"
+#include "avalon/vehicle_file.h"
 #include "support/models.h"
 #include "support/test_world.h"
 
@@ -153,6 +154,30 @@ TEST(HydrodynamicsAction, WrenchesStayThoseOfTheLastSubstep) {
   EXPECT_EQ(read_later.added_mass_coriolis.moment, read_at_once.added_mass_coriolis.moment);
   EXPECT_EQ(read_later.rigid_body_coriolis.force, read_at_once.rigid_body_coriolis.force);
   EXPECT_EQ(read_later.added_mass_inertia.force, read_at_once.added_mass_inertia.force);
+}
+
+TEST(HydrodynamicsAction, RemusRudderForceReversesAstern) {
+  // REMUS 100's short-form fin terms (Yuudr, Nuudr) at ±1.5 m/s with 0.1 rad of rudder: the sway
+  // force and yaw moment of the fin change sign astern (lift goes with u|u|). Everything else in
+  // the damping is odd in ν too, so the whole damping wrench flips; the check is on the sign.
+  const VehicleModel model =
+      LoadVehicleModel(std::string(AVALON_ASSETS_DIR) + "/vehicles/remus100.toml");
+  auto fin_wrench = [&](double u) {
+    TestWorld world;
+    auto& action = world.AddVehicle(model, Vector3(0, 0, 20));
+    Vector6 nu = Vector6::Zero();
+    nu[kSurge] = u;
+    world.SetBodyVelocity(action, nu);
+    action.SetControl(kRudder, 0.1);
+    world.Run(1.0 / 240.0);
+    return action.wrenches().damping;
+  };
+  const Wrench ahead = fin_wrench(1.5), astern = fin_wrench(-1.5);
+  ASSERT_GT(std::abs(ahead.force.y()), 1.0);
+  EXPECT_LT(ahead.force.y() * astern.force.y(), 0.0);
+  EXPECT_LT(ahead.moment.z() * astern.moment.z(), 0.0);
+  // One substep from the same speed: magnitudes agree to the change of velocity over it, < 2 %.
+  EXPECT_NEAR(astern.force.y(), -ahead.force.y(), 0.02 * std::abs(ahead.force.y()));
 }
 
 }  // namespace

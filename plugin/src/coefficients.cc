@@ -175,12 +175,15 @@ bool ParseCoefficientName(std::string_view name, ParsedCoefficient* parsed, std:
   }
   if (velocities + controls == 0) return Fail(error, "a coefficient needs at least one factor");
 
-  // Compact drag form: a repeated plain velocity of the force's own plane means v|v|.
+  // Compact drag form: a repeated plain velocity of the force's own plane means v|v|. A repeated
+  // u in a control term is the fin's dynamic pressure, u|u| (Prestero's Yuudr, Zuuds, Muuds,
+  // Nuudr), as in the long form and ControlSurface: the lift reverses when the vehicle goes astern.
   for (int i = 0; i + 1 < term.factor_count; ++i) {
     TermFactor& a = term.factors[i];
     TermFactor& b = term.factors[i + 1];
+    const bool fin_speed = a.index == 0 && controls > 0;
     if (a.kind == TermFactor::Kind::kVelocity && b.kind == TermFactor::Kind::kVelocity &&
-        a.index == b.index && SamePlane(output, a.index)) {
+        a.index == b.index && (SamePlane(output, a.index) || fin_speed)) {
       b.kind = TermFactor::Kind::kAbsVelocity;
       ++i;
     }

@@ -9,7 +9,8 @@
 //   - control factors are "d" + a letter: dr (rudder), ds (stern plane), db (bow plane), ...;
 //   - a repeated velocity in compact form ("Yvv", "Mqq") means v|v| when the velocity belongs to
 //     the same motion plane as the force (X:u; Y,N:v,r; Z,M:w,q; K:p), otherwise the signed
-//     product (Prestero's Xqq is Xqq·q², Healey's Zvv is Zvv·v²);
+//     product (Prestero's Xqq is Xqq·q², Healey's Zvv is Zvv·v²); a repeated u in a term with
+//     controls is always u|u| (Yuudr ⇒ Y += Yuudr·u|u|·δr), so fin lift reverses astern;
 //   - "dot" after one velocity names an added-mass derivative ("Yrdot" = Y_ṙ), which goes into
 //     the added-mass matrix (M_A = -[X_u̇ ...]) rather than into the terms;
 //   - a lower-case first letter is the Gertler-Hagen long form of Zehner's thesis (Table 2,
