@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "avalon/water.h"
+
 namespace avalon {
 namespace {
 
@@ -45,6 +47,105 @@ TEST(RimGap, IsTheTiltLiftAveragedAroundTheRim) {
   EXPECT_DOUBLE_EQ(MeanRimGap(0.7, 0.001, 0.01, 0, 0), 0.0);
   // Imposed and residual gaps add everywhere.
   EXPECT_NEAR(MeanRimGap(0.7, 0, 0.004, 0.05, 1e-5), 0.05001, 1e-12);
+  // A level rim lifted h off its seat stands h off it all round, less the gasket's take-up.
+  EXPECT_NEAR(MeanRimGap(0.7, 0, 0.01, 0, 0, 0.03), 0.02, 1e-12);
+  EXPECT_DOUBLE_EQ(MeanRimGap(0.7, 0, 0.01, 0, 0, 0.008), 0.0);
+}
+
+// A monitor taken to SEALED on a level seat with the rim resting at height 0.
+double Seal(MatingMonitor* m) {
+  double t = Simulate(m, 0, 5.0, Resting(0, 0));
+  EXPECT_TRUE(m->RequestDewater(t));
+  t = Simulate(m, t, 100.0, Resting(0, 0));
+  EXPECT_EQ(m->phase(), MatingPhase::kSealed);
+  return t;
+}
+
+TEST(MatingMonitor, SeatMovingAwayReleasesTheHoldDownWithinTheContactLossTime) {
+  // The submarine drops away at 0.2 m/s: the rim is off the seat, rising above it. The gap opens
+  // with the lift, the skirt refills through it, and once the rim has had no contact for the
+  // contact-loss time the seal is lost whatever is left: no hold-down after that, ever.
+  MatingSettings s;
+  s.automatic = false;
+  MatingMonitor m(s);
+  double t = Seal(&m);
+  ASSERT_GT(m.HoldDownForce(), 2e6);
+  const double t_off = t;
+  double t_zero = -1;
+  for (int i = 1; t - t_off < 3.0; ++i) {
+    MatingGeometry g = Resting(0, 0);
+    g.rim_center.z() = 0.2 * i * kDt;
+    g.contact_points = 0;
+    g.contact_impulse = 0;
+    t += kDt;
+    m.Update(t, kDt, g);
+    if (t_zero < 0 && m.HoldDownForce() == 0) t_zero = t;
+    if (t_zero >= 0) {
+      ASSERT_EQ(m.HoldDownForce(), 0.0) << "t " << t - t_off;
+    }
+  }
+  ASSERT_GE(t_zero, 0);
+  EXPECT_LE(t_zero - t_off, s.contact_loss_time + kDt);
+  EXPECT_TRUE(m.failed());
+  EXPECT_NE(m.failure().find("seal lost"), std::string_view::npos) << m.failure();
+  // Refilled through the gap first (then RELEASED) or lost for want of contact (then FREE).
+  EXPECT_TRUE(m.phase() == MatingPhase::kFree || m.phase() == MatingPhase::kReleased)
+      << MatingPhaseName(m.phase());
+}
+
+TEST(MatingMonitor, RimLiftedWithContactElsewhereLeaksTheSealAway) {
+  // Touching somewhere (a skid) does not seal a rim lifted 3 cm: the 2 cm gap past the gasket
+  // leaks C_d·2πR·gap·√(2ΔP/ρ), 5.6 m³/s here; the skirt refills, ΔP collapses through the
+  // orifice law, and the hold-down is gone within a few times V/Q.
+  MatingSettings s;
+  s.automatic = false;
+  MatingMonitor m(s);
+  double t = Seal(&m);
+  const double t_lift = t;
+  MatingGeometry lifted = Resting(0, 0);
+  lifted.rim_center.z() = 0.03;
+  const double q =
+      OrificeFlow(s.skirt.discharge_coefficient,
+                  2 * M_PI * s.skirt.rim_radius * (0.02 + s.skirt.residual_gap), kSea, kRho);
+  while (m.HoldDownForce() > 0 && t - t_lift < 10.0) t = Simulate(&m, t, kDt, lifted);
+  EXPECT_NEAR(m.lift(), 0.03, 1e-12);
+  EXPECT_NEAR(m.seal().mean_gap, 0.02 + s.skirt.residual_gap, 1e-9);
+  EXPECT_EQ(m.HoldDownForce(), 0.0);
+  EXPECT_LT(t - t_lift, 2 * s.skirt.volume / q + 2 * kDt);
+  EXPECT_TRUE(m.failed());
+  EXPECT_NE(m.failure().find("seal lost"), std::string_view::npos) << m.failure();
+}
+
+TEST(SkirtHoldDown, PushesOnlyThroughAContactAndCarriesTheDrySkirtsBuoyancy) {
+  // Without a contact to return it, ΔP·A would be work from nothing: none is applied. The dry
+  // skirt's buoyancy ρ V_dry g acts whatever the contact, upward, at the skirt's centroid.
+  MatingSettings s;
+  s.automatic = false;
+  MatingMonitor m(s);
+  double t = Seal(&m);
+  const Water water(WaterSettings{}, Vector3(0, 0, -9.80665));
+  VehicleState state;
+  state.R_WS = water.ned().R_WN();  // level: S is NED
+  const Vector3 rim(0, 0, 1.5), axis(0, 0, 1);
+  SkirtHoldDown hold(m, rim, axis, Vector3(1, 0, 0), Vector3(-1, 0, 0));
+  auto step = [&]() {
+    EffectorOutput out;
+    out.point_masses.reserve(4);
+    hold.Step(EffectorContext{kDt, state, water}, &out);
+    return out;
+  };
+  EffectorOutput touching = step();
+  EXPECT_NEAR(touching.contact_wrench.force.z(), m.PressureForce(), 1e-6 * m.PressureForce());
+  const double buoyancy = water.density() * 9.80665 * s.skirt.volume;
+  EXPECT_NEAR(touching.wrench.force.z(), -buoyancy, 1e-9 * buoyancy);  // up is −z in S
+  // The rim leaves the seat: the pressure is still there for now, the push is not.
+  MatingGeometry off = Resting(0, 0);
+  off.contact_points = 0;
+  m.Update(t + kDt, kDt, off);
+  ASSERT_GT(m.PressureForce(), 2e6);
+  EffectorOutput lifted = step();
+  EXPECT_EQ(lifted.contact_wrench.force.norm(), 0.0);
+  EXPECT_NEAR(lifted.wrench.force.z(), -buoyancy, 1e-9 * buoyancy);
 }
 
 TEST(OrificeFlow, FollowsTorricelli) {
@@ -102,8 +203,11 @@ TEST(MatingMonitor, SealedSkirtHoldsDownWithSeaPressureTimesArea) {
   ASSERT_TRUE(m.RequestDewater(t));
   Simulate(&m, t, 100.0, Resting(0, 0));
   ASSERT_EQ(m.phase(), MatingPhase::kSealed);
+  // ΔP·A less the dry skirt's buoyancy ρgV (12 kN of 2.1 MN here).
   const double area = M_PI * s.skirt.rim_radius * s.skirt.rim_radius;
-  EXPECT_NEAR(m.HoldDownForce(), kSea * area, 1e-3 * kSea * area);
+  const double net = kSea * area - kRho * 9.80665 * s.skirt.volume;
+  EXPECT_NEAR(m.HoldDownForce(), net, 1e-3 * net);
+  EXPECT_NEAR(m.PressureForce() - m.HoldDownForce(), kRho * 9.80665 * s.skirt.volume, 1.0);
   // At 150 m that is about 2.1 MN: more than five times the DSRV's weight.
   EXPECT_GT(m.HoldDownForce(), 2e6);
 }

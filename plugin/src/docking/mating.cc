@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "avalon/water.h"
+
 namespace avalon {
 namespace {
 
@@ -41,13 +43,15 @@ std::string_view MatingPhaseName(MatingPhase phase) {
 }
 
 double MeanRimGap(double rim_radius, double tilt, double compliance, double imposed,
-                  double residual) {
-  // Midpoint rule around the rim; the local gap is R sin(tilt) (1 + cos φ) less the gasket.
-  const double lift = rim_radius * std::sin(std::abs(tilt));
+                  double residual, double lift) {
+  // Midpoint rule around the rim; the local gap is R sin(tilt) (1 + cos φ) plus the rim's lift
+  // above its seated height, less the gasket.
+  const double tilt_lift = rim_radius * std::sin(std::abs(tilt));
+  const double rise = std::max(0.0, lift);
   double sum = 0;
   for (int i = 0; i < kRimSamples; ++i) {
     const double phi = 2.0 * M_PI * (i + 0.5) / kRimSamples;
-    sum += std::max(0.0, lift * (1.0 + std::cos(phi)) - compliance);
+    sum += std::max(0.0, tilt_lift * (1.0 + std::cos(phi)) + rise - compliance);
   }
   return sum / kRimSamples + imposed + residual;
 }
@@ -91,7 +95,36 @@ MatingMonitor::MatingMonitor(const MatingSettings& settings) : settings_(setting
   events_.reserve(kMaxEvents);
 }
 
-double MatingMonitor::HoldDownForce() const { return seal_.pressure_difference * skirt_area_; }
+double MatingMonitor::HoldDownForce() const {
+  // The dry skirt's air displaces water: its buoyancy ρgV_dry pulls the DSRV off the seat.
+  return std::max(0.0, PressureForce() - density_ * gravity_ * dry_volume());
+}
+
+double MatingMonitor::lift() const {
+  return has_seated_height_ ? std::max(0.0, height_ - seated_height_) : 0.0;
+}
+
+bool MatingMonitor::SealLostForWantOfContact(double time, bool contact) {
+  if (contact) {
+    contact_lost_since_ = -1;
+    return false;
+  }
+  if (contact_lost_since_ < 0) contact_lost_since_ = time;
+  if (time - contact_lost_since_ < settings_.contact_loss_time) return false;
+  // The skirt is open to the sea: water fills it at once and ΔP is gone.
+  const double off = time - contact_lost_since_;
+  seal_.pressure_difference = 0;
+  seal_.water_volume = settings_.skirt.volume;
+  seal_.leak_rate = seal_.pump_rate = seal_.flood_rate = 0;
+  Fail(time, MatingPhase::kFree,
+       "seal lost: rim off the seat for %.2f s (%.1f mm above its seated height), skirt open to "
+       "the sea",
+       off, lift() * 1e3);
+  contact_lost_since_ = -1;
+  aligned_since_ = -1;
+  has_seated_height_ = false;
+  return true;
+}
 
 void MatingMonitor::Log(double time, MatingPhase to, const char* format, va_list args) {
   if (int(events_.size()) >= kMaxEvents) {
@@ -146,8 +179,8 @@ bool MatingMonitor::Aligned() const {
 
 double MatingMonitor::Gap() const {
   const SkirtSettings& s = settings_.skirt;
-  return MeanRimGap(s.rim_radius, tilt_, s.gasket_compliance, settings_.imposed_gap,
-                    s.residual_gap);
+  return MeanRimGap(s.rim_radius, tilt_, s.gasket_compliance, settings_.imposed_gap, s.residual_gap,
+                    lift());
 }
 
 bool MatingMonitor::RequestDewater(double time) {
@@ -200,9 +233,15 @@ void MatingMonitor::StepSeal(double dt, const MatingGeometry& g) {
     const double ca = s.discharge_coefficient * gap_area;
     const double dp_eq = ca > 0 ? 0.5 * rho * (q_max / ca) * (q_max / ca) : sea;
     const double dp_target = std::min(sea, dp_eq);
-    // The pump draws the pressure down with a first-order lag (exact discretisation).
-    const double a = 1.0 - std::exp(-dt / s.pump_time_constant);
-    seal_.pressure_difference += a * (dp_target - seal_.pressure_difference);
+    // The pump draws the pressure down with a first-order lag (exact discretisation). A larger
+    // gap lowers the balance: a skirt full of water (incompressible) follows it at once, while an
+    // air pocket keeps the cabin's pressure until the leak has refilled it.
+    if (dp_target >= seal_.pressure_difference) {
+      const double a = 1.0 - std::exp(-dt / s.pump_time_constant);
+      seal_.pressure_difference += a * (dp_target - seal_.pressure_difference);
+    } else if (seal_.water_volume >= s.volume) {
+      seal_.pressure_difference = dp_target;
+    }
     seal_.leak_rate =
         OrificeFlow(s.discharge_coefficient, gap_area, seal_.pressure_difference, rho);
     seal_.pump_rate = seal_.water_volume > 0 || seal_.leak_rate > 0
@@ -240,6 +279,10 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
   height_ = d.dot(g.seat_normal);
   offset_ = (d - height_ * g.seat_normal).norm();
   const bool contact = g.contact_points > 0;
+  in_contact_ = contact;
+  density_ = g.water_density;
+  gravity_ = g.gravity;
+  if (has_seated_height_) seated_height_ = std::min(seated_height_, height_);
   peak_impulse_ = std::max(peak_impulse_, g.contact_impulse);
   if (landed_ && time - landing_time_ <= 1.0) {
     landing_impulse_ = std::max(landing_impulse_, g.contact_impulse);
@@ -276,6 +319,7 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
           Enter(time, MatingPhase::kFree, "rim off the seat for %.2f s (rim %.3f m above it)",
                 time - contact_lost_since_, height_);
           aligned_since_ = -1;
+          has_seated_height_ = false;
           break;
         }
       } else {
@@ -292,6 +336,9 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
                 "aligned for %.1f s: tilt %.2f deg <= %.2f, offset %.3f m <= %.3f",
                 time - aligned_since_, tilt_ * kRadToDeg, settings_.tilt_tolerance * kRadToDeg,
                 offset_, settings_.offset_tolerance);
+          // The gap grows with the rim's lift above the lowest height it sits at from here on.
+          seated_height_ = height_;
+          has_seated_height_ = true;
         } else if (!seat_timeout_reported_ && time - phase_entered_ >= settings_.seat_timeout) {
           // Why the skirt cannot be dewatered from here: the gap this seating would leave.
           seat_timeout_reported_ = true;
@@ -313,9 +360,11 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
         if (aligned_since_ < 0) {
           Enter(time, MatingPhase::kContact, "alignment lost: tilt %.2f deg, offset %.3f m",
                 tilt_ * kRadToDeg, offset_);
+          has_seated_height_ = false;
         } else if (settings_.automatic || dewater_requested_) {
           dewater_requested_ = false;
           stall_since_ = -1;
+          contact_lost_since_ = -1;
           Enter(time, MatingPhase::kDewatering, "pump started: mean rim gap %.2f mm, sea %.3g Pa",
                 Gap() * 1e3, g.sea_pressure);
         }
@@ -323,6 +372,7 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
       break;
     }
     case MatingPhase::kDewatering: {
+      if (SealLostForWantOfContact(time, contact)) break;
       StepSeal(dt, g);
       const double sea = std::max(0.0, g.sea_pressure);
       if (flood_requested_) {
@@ -348,6 +398,7 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
     }
     case MatingPhase::kSealed:
     case MatingPhase::kTransfer: {
+      if (SealLostForWantOfContact(time, contact)) break;
       StepSeal(dt, g);
       if (flood_requested_) {
         flood_requested_ = false;
@@ -379,6 +430,7 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
       break;
     }
     case MatingPhase::kFlooding:
+      if (SealLostForWantOfContact(time, contact)) break;
       StepSeal(dt, g);
       if (seal_.pressure_difference <= 0) {
         Enter(time, MatingPhase::kReleased, "skirt equalised after %.1f s: hold-down released",
@@ -413,10 +465,21 @@ SkirtHoldDown::SkirtHoldDown(const MatingMonitor& monitor, const Vector3& rim_ce
 }
 
 void SkirtHoldDown::Step(const EffectorContext& ctx, EffectorOutput* out) {
-  (void)ctx;
-  // ΔP·A pushes the DSRV along the rim axis, onto the seat.
-  const double force = monitor_.HoldDownForce();
-  if (force > 0) out->contact_wrench.AddForceAt(force * rim_axis_S_, rim_center_S_);
+  // ΔP·A pushes the DSRV along the rim axis, onto the seat, and the seat the other way: it goes
+  // through the contact, and only while there is one to return it.
+  const double force = monitor_.PressureForce();
+  if (force > 0 && monitor_.in_contact()) {
+    out->contact_wrench.AddForceAt(force * rim_axis_S_, rim_center_S_);
+  }
+  // The dry skirt's air displaces water: buoyancy −ρ V_dry g at the skirt's centroid, half its
+  // depth V/A inside the rim.
+  const double dry = monitor_.dry_volume();
+  if (dry > 0) {
+    const Vector3 g_S = ctx.state.R_WS.transpose() * ctx.water.gravity_W();
+    const double depth = monitor_.settings().skirt.volume / monitor_.skirt_area();
+    out->wrench.AddForceAt(-monitor_.water_density() * dry * g_S,
+                           rim_center_S_ - 0.5 * depth * rim_axis_S_);
+  }
   // Rescuees in, the same mass of variable ballast water out (vehicle-data.md §3.1).
   const double moved = monitor_.transferred_mass();
   if (moved > 0) {

@@ -556,6 +556,7 @@ void ScenarioRunner::Step() {
   g.contact_points = m.rim_contacts;
   g.contact_impulse = m.rim_impulse;
   g.water_density = water_->density();
+  g.gravity = water_->gravity_magnitude();
   g.sea_pressure =
       std::max(0.0, water_->density() * water_->gravity_magnitude() * water_->Depth(g.seat_center));
   mating_->Update(time_, substep_, g);

@@ -9,10 +9,15 @@
 //   `offset_tolerance` of the seat centre, both held for `seat_hold_time`.
 // - DEWATERING: the pump draws water out of the skirt while water leaks in through the gap
 //   between rim and seat as through an orifice, Q = C_d · A_gap · √(2ΔP/ρ). The gap comes from
-//   the geometry (tilt × radius, less what the gasket takes up) plus any gap the scenario imposes,
-//   so a badly seated skirt cannot be dewatered, and the monitor says why.
+//   the geometry (tilt × radius, and the rim's lift above the height it seated at, less what the
+//   gasket takes up) plus any gap the scenario imposes, so a badly seated skirt cannot be
+//   dewatered, and the monitor says why.
 // - SEALED: the skirt is dry at one atmosphere; the sea's pressure difference ΔP over the skirt
-//   area holds the DSRV on the seat (SkirtHoldDown applies it through the contact).
+//   area holds the DSRV on the seat, less the dry skirt's buoyancy: ΔP·A − ρgV_dry (SkirtHoldDown
+//   applies ΔP·A through the contact, only while there is one). A rim that lifts opens the gap;
+//   the leak refills the skirt and ΔP collapses through the orifice law. From DEWATERING to
+//   FLOODING, a rim without contact for `contact_loss_time` has lost the seal: the skirt is open
+//   to the sea, ΔP = 0, and the mating has failed (back to FREE).
 // - TRANSFER: hatches open; rescuees move from the submarine into the DSRV, and the same mass of
 //   variable ballast goes the other way, as the real DSRV did.
 // - FLOODING: a valve lets sea water back into the skirt until ΔP is gone.
@@ -99,6 +104,7 @@ struct MatingGeometry {
   double contact_impulse = 0;              ///< sum of their normal impulses this substep [N·s]
   double sea_pressure = 0;                 ///< gauge pressure at the seat [Pa], >= 0
   double water_density = 1025.0;           ///< [kg/m^3]
+  double gravity = 9.80665;                ///< magnitude of the water's gravity [m/s^2]
 };
 
 /// One entry of the log: a phase change, or a notable event within a phase (from == to).
@@ -124,8 +130,10 @@ struct SkirtSealState {
 /// Mean gap around the rim [m]: the rim of radius R tilted by `tilt` on a flat seat touches on one
 /// side and stands R·sin(tilt)·(1 + cos φ) off it at angle φ; the gasket takes up `compliance` of
 /// every local gap; `imposed` and `residual` add everywhere.
+/// `lift` (>= 0) is the rim's height above the height it seated at, added to every local gap
+/// before the gasket takes its share.
 double MeanRimGap(double rim_radius, double tilt, double compliance, double imposed,
-                  double residual);
+                  double residual, double lift = 0);
 /// Orifice flow Q = C_d · A · √(2ΔP/ρ) [m^3/s] (0 for ΔP <= 0).
 double OrificeFlow(double discharge_coefficient, double area, double pressure_difference,
                    double density);
@@ -149,8 +157,18 @@ class MatingMonitor {
   MatingPhase phase() const { return phase_; }
   const MatingSettings& settings() const { return settings_; }
   const SkirtSealState& seal() const { return seal_; }
-  /// Hold-down force on the DSRV along the rim axis [N], >= 0: ΔP · π R².
+  /// Net hold-down force on the DSRV [N], >= 0: ΔP·πR² − ρ g V_dry, the pressure force less the
+  /// buoyancy of the skirt's dry part (along the rim axis for a level seat).
   double HoldDownForce() const;
+  /// The pressure part alone, ΔP·πR² [N], >= 0.
+  double PressureForce() const { return seal_.pressure_difference * skirt_area_; }
+  /// Air in the skirt, V_skirt − V_water [m^3], >= 0.
+  double dry_volume() const { return settings_.skirt.volume - seal_.water_volume; }
+  /// The rim touched the seat in the last update.
+  bool in_contact() const { return in_contact_; }
+  /// Rim height above the height it seated at [m], >= 0 (0 before SEATED).
+  double lift() const;
+  double water_density() const { return density_; }  ///< of the last update [kg/m^3]
   double skirt_area() const { return skirt_area_; }
 
   // Measured geometry of the last update.
@@ -186,6 +204,9 @@ class MatingMonitor {
   bool Aligned() const;
   double Gap() const;
   void StepSeal(double dt, const MatingGeometry& geometry);
+  /// From DEWATERING to FLOODING: true (and the seal lost, back to FREE) once the rim has had no
+  /// contact for contact_loss_time.
+  bool SealLostForWantOfContact(double time, bool contact);
 
   MatingSettings settings_;
   double skirt_area_;
@@ -198,6 +219,10 @@ class MatingMonitor {
 
   // Measured each update.
   double tilt_ = 0, offset_ = 0, height_ = 0;
+  bool in_contact_ = false;
+  double seated_height_ = 0;  ///< lowest rim height since SEATED [m]
+  bool has_seated_height_ = false;
+  double density_ = 1025.0, gravity_ = 9.80665;
   double approach_speed_ = 0;  ///< of the last substep without contact [m/s]
   // Timers [s].
   double aligned_since_ = -1;
@@ -222,7 +247,9 @@ class MatingMonitor {
 };
 
 /// The seal's hold-down force as an effector on the DSRV: ΔP·A along the rim axis at the rim
-/// centre, through EffectorOutput::contact_wrench so the contact with the seat returns it in full.
+/// centre, through EffectorOutput::contact_wrench so the contact with the seat returns it in full,
+/// and only while the rim touches the seat (without the contact nothing would return it: work from
+/// nothing); and the dry skirt's buoyancy −ρ V_dry g at the skirt's centroid, an ordinary force.
 /// Also carries the transferred mass: rescuees at `cabin_S`, and as much variable ballast water
 /// passed out of the tank at `ballast_S` (part of the dry mass), a negative point mass there.
 class SkirtHoldDown final : public Effector {
