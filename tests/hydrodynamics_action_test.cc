@@ -2,7 +2,9 @@
 #include "avalon/hydrodynamics_action.h"
 
 #include <cmath>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -178,6 +180,43 @@ TEST(HydrodynamicsAction, RemusRudderForceReversesAstern) {
   EXPECT_LT(ahead.moment.z() * astern.moment.z(), 0.0);
   // One substep from the same speed: magnitudes agree to the change of velocity over it, < 2 %.
   EXPECT_NEAR(astern.force.y(), -ahead.force.y(), 0.02 * std::abs(ahead.force.y()));
+}
+
+TEST(HydrodynamicsAction, ReportsARunawayInsteadOfSilentNonsense) {
+  // NPS AUV II with xuu's sign flipped, deliberately allowed: X = +½ρL²·3.85e-3·u|u| drives the
+  // vehicle to a blow-up in finite time (u̇ ∝ u²). The state carries a fault once the speed
+  // passes the model's declared max_speed, with the time and the speed it was seen at.
+  std::ifstream in(std::string(AVALON_ASSETS_DIR) + "/vehicles/nps_auv2.toml");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  text.replace(text.find("xuu = -3.85e-3"), 14, "xuu = +3.85e-3");
+  text.replace(text.find("[vehicle]\n"), 10,
+               "[vehicle]\nallow_negative_damping = true\nmax_speed = 20.0\n");
+  const VehicleModel model = ParseVehicleModel(text, "typo.toml");
+  TestWorld world;
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50));
+  Vector6 nu = Vector6::Zero();
+  nu[kSurge] = 2.0;
+  world.SetBodyVelocity(action, nu);
+  world.Run(1.0);
+  EXPECT_EQ(action.state().fault, StateFault::kNone);
+  for (int i = 0; i < 600 && action.state().fault == StateFault::kNone; ++i)
+    world.Run(0.5, 1.0 / 60);
+  const VehicleState& s = action.state();
+  ASSERT_EQ(s.fault, StateFault::kSpeed) << StateFaultName(s.fault);
+  EXPECT_GT(s.fault_value, 20.0);
+  EXPECT_LT(s.fault_value, 30.0);  // seen within a substep of crossing, not at 32 km/s
+  EXPECT_GT(s.fault_time, 1.0);
+  // The correct sign never trips it.
+  TestWorld calm;
+  auto& good =
+      calm.AddVehicle(LoadVehicleModel(std::string(AVALON_ASSETS_DIR) + "/vehicles/nps_auv2.toml"),
+                      Vector3(0, 0, 50));
+  calm.SetBodyVelocity(good, nu);
+  calm.Run(60.0, 1.0 / 60);
+  EXPECT_EQ(good.state().fault, StateFault::kNone);
+  EXPECT_LT(good.state().SpeedThroughWater(), 2.0);
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 // kind of bad one.
 #include "avalon/vehicle_file.h"
 
+#include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -133,6 +136,53 @@ TEST(VehicleFile, RejectsAnImpossibleInertia) {
   ExpectError(std::string(kMinimal).replace(std::string(kMinimal).find("[2.0, 10.0, 10.0]"), 17,
                                             "[1.0, 1.0, 5.0]"),
               8, "mass.inertia", "I1 + I2 >= I3");
+}
+
+std::string NpsAuvText() {
+  std::ifstream in(std::string(AVALON_ASSETS_DIR) + "/vehicles/nps_auv2.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int LineOfText(const std::string& text, const std::string& what) {
+  const size_t at = text.find(what);
+  return at == std::string::npos ? -1 : 1 + int(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+TEST(VehicleFile, RejectsDiagonalDampingThatAddsEnergy) {
+  // NPS AUV II's xuu = −3.85e-3 with its sign lost: X = +½ρL²·3.85e-3·u|u| pushes the vehicle
+  // along its own velocity and adds energy; the file, line and coefficient are named.
+  std::string text = NpsAuvText();
+  const size_t at = text.find("xuu = -3.85e-3");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "xuu = +3.85e-3");
+  ExpectError(text, LineOfText(text, "xuu = +3.85e-3"), "prime_coefficients.xuu", "adds energy");
+  // Diagonal terms in every form: plain, |.|, long form, forward-speed damping.
+  ExpectError(With("[coefficients]\nNr = 5.0\n"), 13, "coefficients.Nr", "adds energy");
+  ExpectError(With("[coefficients]\n\"Mq|q|\" = 5.0\n"), 13, "coefficients.Mq|q|", "adds energy");
+  ExpectError(With("[coefficients]\nYuv = 28.6\n"), 13, "coefficients.Yuv", "adds energy");
+  ExpectError(With("[coefficients]\nxres = -1.0\n"), 13, "coefficients.xres", "adds energy");
+  // Terms that do no work or couple planes are not judged: Xqq, Yr, a fin term.
+  EXPECT_NO_THROW(
+      ParseVehicleModel(With("[coefficients]\nXqq = 1.0\nYur = 3.0\nYuudr = 9.6\n"), "ok.toml"));
+  // Deliberate negative damping is a stated choice.
+  std::string allowed = text;
+  allowed.replace(allowed.find("[vehicle]\n"), 10, "[vehicle]\nallow_negative_damping = true\n");
+  EXPECT_NO_THROW(ParseVehicleModel(allowed, "allowed.toml"));
+}
+
+TEST(VehicleFile, ReadsTheModelsLimits) {
+  const VehicleModel m = ParseVehicleModel(
+      std::string(kMinimal).replace(std::string(kMinimal).find("name = \"test\""), 13,
+                                    "name = \"test\"\nmax_speed = 12.0\nmax_angular_rate = 3.0"),
+      "limits.toml");
+  EXPECT_EQ(m.limits.max_speed, 12.0);
+  EXPECT_EQ(m.limits.max_angular_rate, 3.0);
+  EXPECT_EQ(ParseVehicleModel(kMinimal, "x.toml").limits.max_speed, ModelLimits{}.max_speed);
+  ExpectError(std::string(kMinimal).replace(std::string(kMinimal).find("name = \"test\""), 13,
+                                            "name = \"test\"\nmax_speed = -1.0"),
+              4, "vehicle.max_speed", "");
 }
 
 TEST(VehicleFile, ReportsAMissingFile) {

@@ -29,6 +29,28 @@ namespace {
 constexpr int kPayloadCapacity = 32;
 
 Vector3 Vec3(const double* x) { return Vector3(x[0], x[1], x[2]); }
+
+// Keeps the first fault (VehicleState::fault) with its time and value.
+void LatchFault(StateFault fault, double value, VehicleState* s) {
+  if (s->fault != StateFault::kNone) return;
+  s->fault = fault;
+  s->fault_time = s->time;
+  s->fault_value = value;
+}
+
+// A state beyond what the model declares it is good for (ModelLimits), or not finite. The
+// negated comparisons catch NaN.
+void CheckLimits(const ModelLimits& limits, VehicleState* s) {
+  const double speed = s->nu_r.head<3>().norm();
+  const double rate = s->nu_r.tail<3>().norm();
+  if (!std::isfinite(speed) || !std::isfinite(rate)) {
+    LatchFault(StateFault::kNonFinite, 0, s);
+  } else if (!(speed <= limits.max_speed)) {
+    LatchFault(StateFault::kSpeed, speed, s);
+  } else if (!(rate <= limits.max_angular_rate)) {
+    LatchFault(StateFault::kAngularRate, rate, s);
+  }
+}
 Matrix3 Mat3(const double* x) { return Eigen::Map<const Matrix3>(x); }
 
 }  // namespace
@@ -184,7 +206,10 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
 
   // The step (internal/substep.h): hydrostatics, terms, cross-flow, Coriolis, the implicit solve.
   internal::Step(c, &l);
-  if (!l.ok) return;  // bad input upstream (an effector's NaN): leave the body
+  if (!l.ok) {  // bad input upstream (an effector's NaN): leave the body, and say so
+    LatchFault(StateFault::kNonFinite, 0, &s);
+    return;
+  }
 
   // The diagnostics are computed when asked for (wrenches()).
   nu_r_start_ = s.nu_r;
@@ -217,6 +242,7 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   s.nu_r = Eigen::Map<const Vector6>(l.nu_r_next);
   s.nu = s.nu_r;
   s.nu.head<3>() += s.current_S;
+  CheckLimits(k.compiled.model().limits, &s);
 }
 
 const WrenchBreakdown& HydrodynamicsAction::wrenches() const {

@@ -77,12 +77,60 @@ Matrix6 ReadAddedMassShape(const ConfigTable& t, double density) {
   t.Fail("shape", "'" + shape + "' is not one of sphere, prolate_spheroid, ellipsoid, cylinder");
 }
 
+// Whether a term is diagonal damping, and if so whether it removes energy. A term whose factors
+// are all the output's own velocity ν_i (Xu, Xu|u|, Yv|v|, Mq, the long form's xuu, xres) gives the
+// power ν_i·τ_i = c·ν_i^(a+1)·|ν_i|^b, a the plain factors: dissipative for every ν_i only if a is
+// odd and c <= 0. The forward-speed form u·ν_i (Yuv, Zuw, Muq, Nur and the long form's yv, zw,
+// kp, mq, nr), i not surge, removes energy ahead (u > 0) only if c <= 0. Returns false for a
+// diagonal term that adds energy, with the reason in *why.
+bool DiagonalDampingIsDissipative(const HydroTerm& term, std::string* why) {
+  const int own = int(term.output);
+  int plain = 0, own_factors = 0, surge_plain = 0;
+  for (int i = 0; i < term.factor_count; ++i) {
+    const TermFactor& f = term.factors[i];
+    if (f.kind == TermFactor::Kind::kControl) return true;
+    if (f.index == own) {
+      ++own_factors;
+      if (f.kind == TermFactor::Kind::kVelocity) ++plain;
+    } else if (f.index == kSurge && f.kind == TermFactor::Kind::kVelocity) {
+      ++surge_plain;
+    } else {
+      return true;
+    }
+  }
+  if (term.factor_count == 0) return true;
+  if (own_factors == term.factor_count) {
+    if (plain % 2 == 0) {
+      *why =
+          "an even function of its own velocity, it pushes the same way whichever way the "
+          "vehicle moves and adds energy one way (write it with |.|, as in Xu|u|)";
+      return false;
+    }
+    if (term.coefficient > 0) {
+      *why =
+          "a diagonal damping term must be <= 0 (it opposes its own velocity); this value adds "
+          "energy";
+      return false;
+    }
+    return true;
+  }
+  if (own_factors == 1 && plain == 1 && surge_plain == 1 && term.factor_count == 2 &&
+      term.coefficient > 0) {
+    *why =
+        "forward-speed damping u*v_i must be <= 0 (it opposes v_i when going ahead); this value "
+        "adds energy";
+    return false;
+  }
+  return true;
+}
+
 // Reads the coefficients of one table into terms and added-mass derivatives. `scale` turns a
-// value as written into its dimensional form (identity, or the prime system's ½ρL^k).
+// value as written into its dimensional form (identity, or the prime system's ½ρL^k). Diagonal
+// damping that adds energy is an error unless the file allows negative damping.
 template <class Scale>
 void ReadCoefficients(const ConfigTable& t, const std::vector<std::string>& reserved,
-                      const Scale& scale, VehicleModel* model, Matrix6* from_derivatives,
-                      bool* any_derivative) {
+                      const Scale& scale, bool allow_negative_damping, VehicleModel* model,
+                      Matrix6* from_derivatives, bool* any_derivative) {
   for (const std::string& key : t.Keys()) {
     if (std::find(reserved.begin(), reserved.end(), key) != reserved.end()) continue;
     ParsedCoefficient parsed;
@@ -97,6 +145,12 @@ void ReadCoefficients(const ConfigTable& t, const std::vector<std::string>& rese
     } else {
       HydroTerm term = parsed.term;
       term.coefficient *= value;
+      std::string energy;
+      if (!allow_negative_damping && !DiagonalDampingIsDissipative(term, &energy)) {
+        t.Fail(key, energy +
+                        " (a sign typo?); set allow_negative_damping = true in [vehicle] if it is "
+                        "meant");
+      }
       model->terms.push_back(term);
     }
   }
@@ -171,6 +225,10 @@ VehicleModel ParseVehicleModelDocument(const ConfigDocument& doc) {
   }
   model.reference_density = vehicle.GetDouble("reference_density", 1025.0);
   if (!(model.reference_density > 0)) vehicle.Fail("reference_density", "must be positive");
+  const bool allow_negative_damping = vehicle.GetBool("allow_negative_damping", false);
+  model.limits.max_speed = vehicle.GetPositive("max_speed", model.limits.max_speed);
+  model.limits.max_angular_rate =
+      vehicle.GetPositive("max_angular_rate", model.limits.max_angular_rate);
   vehicle.CheckNoUnknownKeys();
 
   const ConfigTable mass = root.GetTable("mass");
@@ -190,8 +248,8 @@ VehicleModel ParseVehicleModelDocument(const ConfigDocument& doc) {
   bool any_derivative = false;
   if (auto c = root.FindTable("coefficients")) {
     ReadCoefficients(
-        *c, {}, [](const ParsedCoefficient&, const std::string&, double v) { return v; }, &model,
-        &from_derivatives, &any_derivative);
+        *c, {}, [](const ParsedCoefficient&, const std::string&, double v) { return v; },
+        allow_negative_damping, &model, &from_derivatives, &any_derivative);
   }
   if (auto c = root.FindTable("prime_coefficients")) {
     const double length = c->GetDouble("length");
@@ -210,7 +268,7 @@ VehicleModel ParseVehicleModelDocument(const ConfigDocument& doc) {
           }
           return DimensionalizePrime(parsed, v, density, length);
         },
-        &model, &from_derivatives, &any_derivative);
+        allow_negative_damping, &model, &from_derivatives, &any_derivative);
   }
 
   AddedMass& am = model.added_mass;

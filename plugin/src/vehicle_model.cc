@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "avalon/added_mass.h"
+#include "avalon/vehicle_state.h"
 
 namespace avalon {
 namespace {
@@ -32,6 +33,20 @@ Matrix6 VehicleModel::RigidBodyMassMatrix() const {
 
 Matrix6 VehicleModel::AddedMassAtOrigin() const {
   return TransportAddedMass(added_mass.matrix, added_mass.reference_point);
+}
+
+const char* StateFaultName(StateFault fault) {
+  switch (fault) {
+    case StateFault::kNone:
+      return "none";
+    case StateFault::kNonFinite:
+      return "non-finite state";
+    case StateFault::kSpeed:
+      return "speed beyond the model's max_speed";
+    case StateFault::kAngularRate:
+      return "angular rate beyond the model's max_angular_rate";
+  }
+  return "?";
 }
 
 void ValidateVehicleModel(const VehicleModel& model) {
@@ -95,6 +110,9 @@ void ValidateVehicleModel(const VehicleModel& model) {
   }
   if (!stations.empty() && stations.size() < 2)
     Invalid("cross_flow.stations", "needs at least two stations");
+  if (!(model.limits.max_speed > 0) || !(model.limits.max_angular_rate > 0)) {
+    Invalid("vehicle.max_speed", "max_speed and max_angular_rate must be positive");
+  }
   if (!(model.cross_flow.drag_coefficient_y >= 0) || !(model.cross_flow.drag_coefficient_z >= 0)) {
     Invalid("cross_flow", "drag coefficients must be non-negative");
   }

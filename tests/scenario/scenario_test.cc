@@ -4,6 +4,7 @@
 #include "avalon/scenario/scenario.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -93,6 +94,38 @@ TEST(ScenarioFile, RunnerRejectsADsrvStartingInsideTheSubmarine) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.field(), "dsrv.position_ned");
   }
+}
+
+TEST(ScenarioRun, FailsWithTheReasonWhenTheVehicleStateRunsAway) {
+  // The DSRV with its axial drag's sign flipped (allowed on purpose) and a 3 m/s limit: from 1 m/s
+  // u̇ = k u²/m blows up in about 42 s and passes 3 m/s after about 28 s. The run must fail and
+  // say why, not report a docking.
+  std::ifstream in(kVehicle);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string vehicle = text.str();
+  const std::string dissipative = "\"Xu|u|\" = -962.77";
+  const size_t drag = vehicle.find(dissipative);
+  ASSERT_NE(drag, std::string::npos);
+  vehicle.replace(drag, dissipative.size(), "\"Xu|u|\" = +962.77");
+  vehicle.replace(vehicle.find("[vehicle]\n"), 10,
+                  "[vehicle]\nallow_negative_damping = true\nmax_speed = 3.0\n");
+  const std::string path = testing::TempDir() + "/dsrv_runaway.toml";
+  std::ofstream(path) << vehicle;
+  Scenario scenario = ParseScenario("name = \"runaway\"\nduration = 40.0\n[dsrv]\nvehicle = \"" +
+                                        path + "\"\nvelocity = [1.0, 0.0, 0.0]\n",
+                                    "runaway.toml");
+  ScenarioRunner runner(scenario);
+  runner.Run();
+  const ScenarioSummary summary = runner.Summary();
+  EXPECT_FALSE(summary.passed);
+  bool named = false;
+  for (const std::string& why : summary.failed_criteria) {
+    named = named || why.find("vehicle state fault") != std::string::npos;
+  }
+  EXPECT_TRUE(named);
+  EXPECT_EQ(runner.dsrv_state().fault, StateFault::kSpeed);
+  EXPECT_GT(runner.dsrv_state().fault_time, 20.0);
 }
 
 class AssetScenario : public testing::TestWithParam<const char*> {};

@@ -59,6 +59,13 @@ struct CrossFlow {
   double drag_coefficient_z = 1.2;         ///< C_dz for vertical flow
 };
 
+/// What the model claims to be valid for. A state beyond these (or not finite) is reported as a
+/// fault (VehicleState::fault): a sign typo or an unstable set of coefficients, not a manoeuvre.
+struct ModelLimits {
+  double max_speed = 50.0;         ///< through the water, |v_r| of O [m/s], > 0 (`max_speed`)
+  double max_angular_rate = 20.0;  ///< |ω| [rad/s], > 0 (`max_angular_rate`)
+};
+
 struct VehicleModel {
   std::string name;
   std::string source;                  ///< file it came from, for messages
@@ -70,6 +77,7 @@ struct VehicleModel {
   CrossFlow cross_flow;
   /// Density the coefficients were made for [kg/m^3]. Informational: forces use the Water's ρ.
   double reference_density = 1025.0;
+  ModelLimits limits;
 
   /// Position of O in the Bullet body frame [m]: O sits at -r_OG from the nominal CG.
   Vector3 p_BoO_B() const { return R_BS * (-mass.center_of_gravity); }

@@ -6,6 +6,18 @@
 
 namespace avalon {
 
+/// A state the model cannot have produced honestly (a sign typo in the coefficients, an unstable
+/// set of them, a NaN from outside). Latched: the first one stays until the action is rebuilt.
+enum class StateFault : int {
+  kNone = 0,
+  kNonFinite,    ///< the substep met or produced a NaN or infinity; the body was left alone
+  kSpeed,        ///< speed through the water above the model's max_speed (ModelLimits)
+  kAngularRate,  ///< angular rate above the model's max_angular_rate
+};
+
+/// "none", "non-finite state", "speed beyond the model's max_speed", ...
+const char* StateFaultName(StateFault fault);
+
 struct VehicleState {
   double time = 0;  ///< water clock [s]
   // Pose.
@@ -25,6 +37,10 @@ struct VehicleState {
   double submerged_volume = 0;                   ///< [m^3]
   Vector3 center_of_buoyancy = Vector3::Zero();  ///< of the submerged part, r_OB [m], S
   double wetted_fraction = 1;                    ///< submerged / displaced volume, in [0, 1]
+  // Health (latched at the first fault).
+  StateFault fault = StateFault::kNone;
+  double fault_time = 0;   ///< water clock at the fault [s]
+  double fault_value = 0;  ///< the offending speed [m/s] or rate [rad/s]; 0 for kNonFinite
 
   /// φ θ ψ of R_NS [rad] (frames.h), computed on each call. Const, so that assigning to it (which
   /// would do nothing) does not compile: set R_NS instead.

@@ -707,6 +707,14 @@ ScenarioSummary ScenarioRunner::Summary() const {
                   scenario_.mating.rescuees);
     fail(text);
   }
+  // A faulted state (non-finite, or beyond what the vehicle model declares it is good for) fails
+  // the run whatever the criteria: the rest of it is not physics.
+  const VehicleState& state = dsrv_state();
+  if (state.fault != StateFault::kNone) {
+    std::snprintf(text, sizeof text, "vehicle state fault at %.2f s: %s (%.3g)", state.fault_time,
+                  StateFaultName(state.fault), state.fault_value);
+    fail(text);
+  }
   r.passed = r.failed_criteria.empty();
   return r;
 }
