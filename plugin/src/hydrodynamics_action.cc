@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -179,8 +180,11 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     const Matrix6 M_old = Eigen::Map<const Matrix6>(c.M);
     k.compiled.SetMassProperties(out.point_masses.data(), int(out.point_masses.size()), &c);
     // Momentum, not velocity, survives a change of mass (internal/mass_change.h). The first
-    // substep only establishes the payloads the body started with.
-    if (masses_established_) {
+    // substep only establishes the payloads the body started with; an unchanged matrix with
+    // nothing crossing the hull keeps ν as it is.
+    const bool changed =
+        !out.mass_exchanges.empty() || std::memcmp(M_old.data(), c.M, sizeof(double) * 36) != 0;
+    if (masses_established_ && changed) {
       const Vector6 nu_r = internal::ConserveMomentum(
           M_old, Eigen::Map<const Matrix6>(c.M), out.mass_exchanges.data(),
           int(out.mass_exchanges.size()), s.current_S, s.nu_r);
