@@ -398,6 +398,7 @@ void ScenarioRunner::Step() {
   g.contact_points = m.contacts.rim_contacts;
   g.contact_impulse = m.contacts.rim_impulse;
   g.water_density = water_->density();
+  g.gravity = water_->gravity_magnitude();
   g.sea_pressure =
       std::max(0.0, water_->density() * water_->gravity_magnitude() * water_->Depth(g.seat_center));
   mating_->Update(time_, substep_, g);
@@ -447,6 +448,15 @@ ScenarioSummary ScenarioRunner::Summary() const {
   r.events = mm.events();
 
   r.failed_criteria = FailedCriteria(c, r, scenario_.mating.rescuees);
+  // A faulted state (non-finite, or beyond what the vehicle model declares it is good for) fails
+  // the run whatever the criteria: the rest of it is not physics.
+  const VehicleState& state = dsrv_state();
+  if (state.fault != StateFault::kNone) {
+    char text[256];
+    std::snprintf(text, sizeof text, "vehicle state fault at %.2f s: %s (%.3g)", state.fault_time,
+                  StateFaultName(state.fault), state.fault_value);
+    r.failed_criteria.push_back(text);
+  }
   r.passed = r.failed_criteria.empty();
   return r;
 }
