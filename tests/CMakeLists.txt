@@ -43,6 +43,7 @@ if(AVALON_BUILD_TESTS)
     frames_test.cc
     hydrodynamics_action_test.cc
     hydrodynamics_fleet_test.cc
+    physics_fidelity_test.cc
     physics_validation_test.cc
     readme_example_test.cc
     substep_test.cc

@@ -196,16 +196,20 @@ TEST(Energy, KineticEnergyNeverIncreasesWithoutDampingOrActuators) {
   Vector6 nu;
   nu << 1.0, 0.3, -0.2, 0.4, 0.25, -0.3;
   world.SetBodyVelocity(action, nu);
+  // From the end of the first substep: the velocity set in the world frame rides Bullet's first
+  // rotation of the body before the action first acts.
+  world.Run(1.0 / 240.0);
   const double e0 = action.KineticEnergy();
-  // Rounding of the velocities Bullet stores (btScalar) is the only source of increase.
-  const double tolerance = kSinglePrecision ? 1e-4 : 1e-10;
+  // The step keeps ½νᵀMν to rounding (trapezoidal C, velocities kept in double in the body
+  // frame): 240,000 substeps of 1e-16 rounding stay far below 1e-9 in either precision.
+  const double tolerance = 1e-9;
   double e_max = e0;
   for (int second = 0; second < 1000; ++second) {
     world.Run(1.0);
     e_max = std::max(e_max, action.KineticEnergy());
   }
   EXPECT_LE(e_max, e0 * (1 + tolerance));
-  EXPECT_GT(action.KineticEnergy(), 0.5 * e0) << "the integrator should not dissipate much either";
+  EXPECT_NEAR(action.KineticEnergy(), e0, tolerance * e0) << "nor should it dissipate";
 }
 
 TEST(Current, CarriesANeutralBodyWithTheWater) {

@@ -91,15 +91,17 @@ double HydrodynamicsAction::KineticEnergy() const {
   return internal::KineticEnergy(substep_->constants, state_.nu, state_.nu_r);
 }
 
-void HydrodynamicsAction::ReadState() {
+void HydrodynamicsAction::ReadState(const btCollisionWorld* world) {
   Substep& k = *substep_;
-  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, &k.lanes);
+  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, world, &k.lanes);
   internal::SetStateFromReading(k.lanes, water_, &state_);
 }
 
 void HydrodynamicsAction::RefreshState() {
   if (diagnostics_pending_) wrenches();  // they belong to the velocity the last substep ended with
-  ReadState();  // mass and CG stay as the last substep (or the constructor) left them
+  // The body as it is now, velocity included: what was set by hand is not an outside impulse.
+  substep_->shadow.valid = false;
+  ReadState(nullptr);  // mass and CG stay as the last substep (or the constructor) left them
   UpdateHydrostatics();
 }
 
@@ -124,7 +126,7 @@ void HydrodynamicsAction::UpdateHydrostatics() {
   for (int i = 0; i < 3; ++i) c.r_b[i] = s.center_of_buoyancy[i];
 }
 
-void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
+void HydrodynamicsAction::updateAction(btCollisionWorld* world, btScalar bullet_dt) {
   const double dt = double(bullet_dt);
   if (!(dt > 0)) return;
   diagnostics_pending_ = false;  // superseded: this substep overwrites what they were made of
@@ -133,7 +135,7 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   internal::SubstepConstants& c = k.constants;
   internal::SubstepLanes<double>& l = k.lanes;
   VehicleState& s = state_;
-  ReadState();
+  ReadState(world);
 
   // Effectors: actuators, ballast, payloads, the skirt (without any, the output stays empty).
   EffectorOutput& out = effector_output_;
@@ -177,12 +179,14 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   wrenches_.contact = out.contact_wrench;
   diagnostics_pending_ = true;
 
+  const bool has_contact_wrench =
+      !out.contact_wrench.force.isZero(0) || !out.contact_wrench.moment.isZero(0);
   Vector3 impulse_W = Vec3(l.impulse_W);
   Vector3 angular_impulse_W = Vec3(l.angular_impulse_W);
   Vector3 v_next_W = Vec3(l.v_next_W);
   Vector3 w_next_W = Vec3(l.w_next_W);
   // Contact-borne forces go in with Bullet's mass, about the body origin.
-  if (!out.contact_wrench.force.isZero(0) || !out.contact_wrench.moment.isZero(0)) {
+  if (has_contact_wrench) {
     const Matrix3 R_WB = Mat3(l.R_WB);
     const Vector3 contact_force_W = s.R_WS * out.contact_wrench.force;
     const Vector3 contact_moment_W =
@@ -196,7 +200,9 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   }
   body_->applyCentralImpulse(ToBullet(impulse_W));
   body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
-  k.shadow.Remember(*body_, v_next_W.data(), w_next_W.data());
+  // The body-frame ν_r⁺ is what the body holds unless a contact wrench went in on top of it.
+  k.shadow.Remember(*body_, v_next_W.data(), w_next_W.data(),
+                    has_contact_wrench ? nullptr : l.nu_r_next, l.current_W);
 
   s.nu_r = Eigen::Map<const Vector6>(l.nu_r_next);
   s.nu = s.nu_r;
@@ -225,14 +231,18 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
     const Vector6 explicit_terms =
         damping_scale_ * Eigen::Map<const Vector6>(sums + internal::kTermSumExplicit);
     Matrix6 C_RB = Matrix6::Zero();
-    internal::AddRigidBodyCoriolis(1.0, c.mass, c.r_g, c.I_o, nu_r_start_.data() + 3, C_RB.data());
+    internal::AddRigidBodyCoriolis(1.0, c.mass, c.r_g, c.I_o_coriolis, nu_r_start_.data() + 3,
+                                   C_RB.data());
     Matrix6 C_A = Matrix6::Zero();
     if (c.added_mass_coriolis) {
-      internal::AddAddedMassCoriolis(1.0, c.M_A, nu_r_start_.data(), C_A.data());
+      internal::AddAddedMassCoriolis(1.0, c.M_A_coriolis, c.added_mass_isotropic,
+                                     nu_r_start_.data(), C_A.data());
     }
     wrenches_.damping = Wrench::FromVector(H * nu_r_next + explicit_terms);
-    wrenches_.rigid_body_coriolis = Wrench::FromVector(-C_RB * nu_r_next);
-    wrenches_.added_mass_coriolis = Wrench::FromVector(-C_A * nu_r_next);
+    // The Coriolis terms act on the substep's mean velocity (trapezoidal rule, substep.h).
+    const Vector6 nu_r_mean = 0.5 * (nu_r_start_ + nu_r_next);
+    wrenches_.rigid_body_coriolis = Wrench::FromVector(-C_RB * nu_r_mean);
+    wrenches_.added_mass_coriolis = Wrench::FromVector(-C_A * nu_r_mean);
     wrenches_.added_mass_inertia =
         Wrench::FromVector(-compiled.added_mass_O() * (nu_r_next - nu_r_start_) / substep_dt_);
     diagnostics_pending_ = false;

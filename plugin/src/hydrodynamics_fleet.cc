@@ -104,7 +104,7 @@ int HydrodynamicsFleet::Add(btRigidBody* body) {
   f.vehicles.push_back(v);
   // Before the first substep, the state is the body as it was given (the action's RefreshState).
   SubstepLanes<double> l{};
-  internal::ReadVehicle(*v.body, v.shadow, f.constants, water_, &l);
+  internal::ReadVehicle(*v.body, v.shadow, f.constants, water_, nullptr, &l);
   Impl::Group& g = f.group(index);
   const int lane = Impl::lane(index);
   for (int i = 0; i < kControlSlots; ++i) g.controls[i][lane] = 0;
@@ -180,7 +180,7 @@ VehicleState HydrodynamicsFleet::state(int vehicle) const {
   const Impl::Group& g = impl_->group(vehicle);
   const int lane = Impl::lane(vehicle);
   SubstepLanes<double> l{};
-  internal::ReadVehicle(*v.body, v.shadow, impl_->constants, water_, &l);
+  internal::ReadVehicle(*v.body, v.shadow, impl_->constants, water_, nullptr, &l);
   VehicleState s;
   internal::SetStateFromReading(l, water_, &s);
   // The velocity is the one the last substep ended with, as the action's state() has it.
@@ -215,7 +215,7 @@ void HydrodynamicsFleet::debugDraw(btIDebugDraw* drawer) {
   }
 }
 
-void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
+void HydrodynamicsFleet::updateAction(btCollisionWorld* world, btScalar bullet_dt) {
   const double dt = double(bullet_dt);
   if (!(dt > 0)) return;
   Impl& f = *impl_;
@@ -224,6 +224,7 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const Matrix3& R_WN = water_.ned().R_WN();
   const int count = int(f.vehicles.size());
   SubstepLanes<Pack4> l;
+  internal::VelocityShadow::Reading readings[kLanes];
   for (int first = 0; first < count; first += kLanes) {
     Impl::Group& g = f.groups[size_t(first / kLanes)];
     // Gather four bodies into the lanes; a last, partial group repeats its last vehicle.
@@ -237,7 +238,7 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
         l.p_WB[j][lane] = double(X_WB.getOrigin()[j]);
       }
       double v_W[3], w_W[3];
-      v.shadow.Read(*v.body, v_W, w_W);
+      readings[lane] = v.shadow.Read(*v.body, v_W, w_W);
       for (int i = 0; i < 3; ++i) {
         l.v_W[i][lane] = v_W[i];
         l.w_W[i][lane] = w_W[i];
@@ -246,6 +247,24 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     for (int i = 0; i < kControlSlots; ++i) l.controls[i] = g.controls[i];
     for (int i = 0; i < 6; ++i) l.tau[i] = g.wrench[i];
     f.kernels.read_kinematics(c, &l);
+    // The velocity each substep starts from, as the action's: the shadow's body-frame velocity,
+    // outside changes re-mapped through M (ResolveVelocity).
+    for (int lane = 0; lane < kLanes; ++lane) {
+      if (readings[lane] == internal::VelocityShadow::Reading::kBullet) continue;
+      const Impl::Vehicle& v = f.vehicles[size_t(first + (lane < used ? lane : used - 1))];
+      SubstepLanes<double> one;
+      for (int i = 0; i < 9; ++i) {
+        one.R_WB[i] = l.R_WB[i][lane];
+        one.R_WS[i] = l.R_WS[i][lane];
+      }
+      for (int i = 0; i < 3; ++i) {
+        one.p_BoO_W[i] = l.p_BoO_W[i][lane];
+        one.v_W[i] = l.v_W[i][lane];
+        one.w_W[i] = l.w_W[i][lane];
+      }
+      internal::ResolveVelocity(*v.body, v.shadow, readings[lane], c, world, &one);
+      for (int i = 0; i < 6; ++i) l.nu[i][lane] = one.nu[i];
+    }
     // The current at each vehicle's depth.
     for (int lane = 0; lane < kLanes; ++lane) {
       const Vector3 current_W = R_WN * water_.CurrentNed(l.position_ned[2][lane]);
@@ -267,7 +286,10 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
                                            btScalar(l.angular_impulse_W[2][lane])));
       const double v_next[3] = {l.v_next_W[0][lane], l.v_next_W[1][lane], l.v_next_W[2][lane]};
       const double w_next[3] = {l.w_next_W[0][lane], l.w_next_W[1][lane], l.w_next_W[2][lane]};
-      v.shadow.Remember(*v.body, v_next, w_next);
+      double nu_r_next[6], current_W[3];
+      for (int i = 0; i < 6; ++i) nu_r_next[i] = l.nu_r_next[i][lane];
+      for (int i = 0; i < 3; ++i) current_W[i] = l.current_W[i][lane];
+      v.shadow.Remember(*v.body, v_next, w_next, nu_r_next, current_W);
     }
   }
 }

@@ -34,6 +34,7 @@
 #include "avalon/vehicle_model.h"
 #include "avalon/vehicle_state.h"
 
+class btCollisionWorld;
 class btRigidBody;
 
 namespace avalon {
@@ -109,9 +110,12 @@ class HydrodynamicsAction : public btActionInterface {
   const Matrix6& mass_matrix() const { return mass_matrix_; }
   /// Kinetic energy of body and entrained water: ½ νᵀ M_RB ν + ½ ν_rᵀ M_A ν_r [J].
   double KineticEnergy() const;
-  /// Re-reads the body's pose and velocity into state() (after moving the body by hand). A
-  /// velocity set by hand is a world-frame velocity: the first substep after it reads it once
-  /// Bullet has already rotated the body, so the body-frame ν of that substep carries −ω×ν·dt.
+  /// Re-reads the body's pose and velocity into state() (after moving the body by hand), and takes
+  /// the velocity the body holds as its own. Without this call, a velocity set by hand is a change
+  /// made from outside, which the next substep re-maps through M_RB + M_A like any other outside
+  /// impulse (docs/integration.md). A velocity set by hand is a world-frame velocity: the first
+  /// substep after it reads it once Bullet has already rotated the body, so the body-frame ν of
+  /// that substep carries −ω×ν·dt.
   void RefreshState();
 
   // btActionInterface
@@ -121,8 +125,9 @@ class HydrodynamicsAction : public btActionInterface {
  private:
   struct Substep;  // the compiled model and the substep's constants (hydrodynamics_action.cc)
   void AddEffectorImpl(std::unique_ptr<Effector> effector);
-  /// Reads the body into state_ (pose, ν, ν_r, current); the lanes keep the reading.
-  void ReadState();
+  /// Reads the body into state_ (pose, ν, ν_r, current); the lanes keep the reading. With a
+  /// world, outside velocity changes are re-mapped through M, its contacts excepted.
+  void ReadState(const btCollisionWorld* world);
   /// Submerged volume, wetted fraction and centre of buoyancy of state_ for the body pose.
   void UpdateHydrostatics();
 

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <BulletCollision/BroadphaseCollision/btDispatcher.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <Eigen/LU>
 
@@ -63,6 +65,12 @@ double AbsorbedTranslationalAddedMass(const Matrix6& M_A, AddedMassAbsorption ab
       return d[2];
   }
   return 0.0;
+}
+
+// The median of three numbers: one of them, so it is exactly the common value of an isotropic
+// (three equal) or axisymmetric (two equal) diagonal.
+double Median(double a, double b, double c) {
+  return std::max(std::min(a, b), std::min(std::max(a, b), c));
 }
 
 void Copy(const Matrix3& m, double* out) {
@@ -163,6 +171,14 @@ void CompiledModel::FillConstants(const Water& water, double dt, SubstepConstant
   Copy(p_BoO_B_, c->p_BoO_B);
   Copy(water.gravity_W(), c->gravity_W);
   for (int i = 0; i < 36; ++i) c->M_A[i] = added_mass_O_.data()[i];
+  // The isotropic parts of M_A, written apart in C_A (AddAddedMassCoriolis).
+  const Vector6 d = added_mass_O_.diagonal();
+  const double linear = Median(d[0], d[1], d[2]), angular = Median(d[3], d[4], d[5]);
+  Matrix6 M_A_coriolis = added_mass_O_;
+  M_A_coriolis.diagonal() -=
+      (Vector6() << linear, linear, linear, angular, angular, angular).finished();
+  for (int i = 0; i < 36; ++i) c->M_A_coriolis[i] = M_A_coriolis.data()[i];
+  c->added_mass_isotropic = linear;
   c->added_mass_coriolis = model_.added_mass.coriolis;
   SetMassProperties(nullptr, 0, c);
   c->buoyant_mass = water.density() * model_.hydrostatics.displaced_volume;
@@ -197,9 +213,16 @@ void CompiledModel::SetMassProperties(const PointMass* payloads, int count,
   M.block<3, 3>(3, 0) = m * Skew(r_g);
   M.block<3, 3>(3, 3) = I_o;
   M += added_mass_O_;
+  // Exactly symmetric (the model is checked to 1e-6): the substep's trapezoidal step reads
+  // M − ½dt C as the transpose of M + ½dt C (AssembleStep).
+  M = (0.5 * (M + M.transpose())).eval();
   c->mass = m;
   Copy(r_g, c->r_g);
   Copy(I_o, c->I_o);
+  // The isotropic part of I_o, written apart in C_RB (AddRigidBodyCoriolis).
+  Matrix3 I_o_coriolis = I_o;
+  I_o_coriolis.diagonal().array() -= Median(I_o(0, 0), I_o(1, 1), I_o(2, 2));
+  Copy(I_o_coriolis, c->I_o_coriolis);
   for (int i = 0; i < 36; ++i) c->M[i] = M.data()[i];
 }
 
@@ -218,10 +241,118 @@ void CompiledModel::SetDampingScale(double dt, double damping_scale, SubstepCons
   c->cross_flow_scale = -dt * damping_scale;
 }
 
+namespace {
+
+// ν (over ground, S) of a body-origin velocity v, ω (W): R_WSᵀ (v + ω × p_BoO), R_WSᵀ ω.
+void BodyVelocity(const double* R_WS, const double* p_BoO_W, const double* v_W, const double* w_W,
+                  double* nu) {
+  double w_x_p[3], v_O_W[3];
+  Cross(w_W, p_BoO_W, w_x_p);
+  for (int i = 0; i < 3; ++i) v_O_W[i] = v_W[i] + w_x_p[i];
+  MultiplyTransposed3(R_WS, v_O_W, nu);
+  MultiplyTransposed3(R_WS, w_W, nu + 3);
+}
+
+// The change of the body's (origin's) velocity [m/s, rad/s], W, that the contact impulses of the
+// last solve made with Bullet's mass: Σ of each point's normal and friction impulses (Bullet's
+// solver applies +impulse·n to body 0 and −impulse·n to body 1).
+void ContactVelocityChange(const btCollisionWorld* world, const btRigidBody& body,
+                           const SubstepConstants& c, const double* R_WB, double* dv_W,
+                           double* dw_W) {
+  for (int i = 0; i < 3; ++i) dv_W[i] = dw_W[i] = 0;
+  if (world == nullptr) return;
+  const btDispatcher* dispatcher = world->getDispatcher();
+  const btVector3& origin = body.getCenterOfMassPosition();
+  btVector3 impulse_sum(0, 0, 0), moment_sum(0, 0, 0);
+  bool touched = false;
+  for (int i = 0, n = dispatcher->getNumManifolds(); i < n; ++i) {
+    const btPersistentManifold* m =
+        const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(i);
+    const bool is_0 = m->getBody0() == &body;
+    if (!is_0 && m->getBody1() != &body) continue;
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = m->getContactPoint(k);
+      btVector3 impulse = pt.m_normalWorldOnB * pt.m_appliedImpulse +
+                          pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                          pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+      if (!is_0) impulse = -impulse;
+      const btVector3 r = (is_0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB()) - origin;
+      impulse_sum += impulse;
+      moment_sum += r.cross(impulse);
+      touched = true;
+    }
+  }
+  if (!touched) return;
+  double moment_B[3],
+      moment_W[3] = {double(moment_sum[0]), double(moment_sum[1]), double(moment_sum[2])};
+  MultiplyTransposed3(R_WB, moment_W, moment_B);
+  for (int i = 0; i < 3; ++i) {
+    dv_W[i] = double(impulse_sum[i]) / c.bullet_mass;
+    moment_B[i] /= c.bullet_inertia_B[i];
+  }
+  Multiply3(R_WB, moment_B, dw_W);
+}
+
+}  // namespace
+
+void ResolveVelocity(const btRigidBody& body, const VelocityShadow& shadow,
+                     VelocityShadow::Reading reading, const SubstepConstants& c,
+                     const btCollisionWorld* world, SubstepLanes<double>* l) {
+  using Reading = VelocityShadow::Reading;
+  if (reading == Reading::kBullet) return;
+  // The velocity the action left, in this substep's axes.
+  double nu[6];
+  if (shadow.has_nu_r) {
+    double current_S[3];
+    MultiplyTransposed3(l->R_WS, shadow.current_W, current_S);
+    for (int i = 0; i < 3; ++i) {
+      nu[i] = shadow.nu_r[i] + current_S[i];
+      nu[3 + i] = shadow.nu_r[3 + i];
+    }
+  } else {
+    BodyVelocity(l->R_WS, l->p_BoO_W, shadow.v_W, shadow.w_W, nu);
+  }
+  if (reading == Reading::kOutside) {
+    // What others changed: Bullet's velocity now less what it held after the action's impulses.
+    double dv_W[3], dw_W[3], contact_v_W[3], contact_w_W[3];
+    for (int i = 0; i < 3; ++i) {
+      dv_W[i] = l->v_W[i] - double(shadow.stored_v_W[i]);
+      dw_W[i] = l->w_W[i] - double(shadow.stored_w_W[i]);
+    }
+    ContactVelocityChange(world, body, c, l->R_WB, contact_v_W, contact_w_W);
+    double contact_nu[6];
+    BodyVelocity(l->R_WS, l->p_BoO_W, contact_v_W, contact_w_W, contact_nu);
+    // The rest, as the generalised impulse Bullet gave it: J = M_bt Δ about the body origin, W.
+    double J_W[3], L_W[3], dw_B[3], remaining_w_W[3];
+    bool any = false;
+    for (int i = 0; i < 3; ++i) {
+      J_W[i] = c.bullet_mass * (dv_W[i] - contact_v_W[i]);
+      remaining_w_W[i] = dw_W[i] - contact_w_W[i];
+      any = any || J_W[i] != 0 || remaining_w_W[i] != 0;
+    }
+    if (any) {
+      MultiplyTransposed3(l->R_WB, remaining_w_W, dw_B);
+      for (int i = 0; i < 3; ++i) dw_B[i] *= c.bullet_inertia_B[i];
+      Multiply3(l->R_WB, dw_B, L_W);
+      // About O: L_O = L_B − p_BoO × J; then in S, and Δν = M⁻¹ J.
+      double p_x_J[3], L_O_W[3], J_S[6], dnu[6];
+      Cross(l->p_BoO_W, J_W, p_x_J);
+      for (int i = 0; i < 3; ++i) L_O_W[i] = L_W[i] - p_x_J[i];
+      MultiplyTransposed3(l->R_WS, J_W, J_S);
+      MultiplyTransposed3(l->R_WS, L_O_W, J_S + 3);
+      SolveWithPivoting6(c.M, J_S, dnu);
+      for (int i = 0; i < 6; ++i) nu[i] += dnu[i];
+    }
+    for (int i = 0; i < 6; ++i) nu[i] += contact_nu[i];
+  }
+  for (int i = 0; i < 6; ++i) l->nu[i] = nu[i];
+}
+
 void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
-                 const Water& water, SubstepLanes<double>* l) {
-  ReadBody(body, shadow, l->R_WB, l->p_WB, l->v_W, l->w_W);
+                 const Water& water, const btCollisionWorld* world, SubstepLanes<double>* l) {
+  const VelocityShadow::Reading reading = ReadBody(body, shadow, l->R_WB, l->p_WB, l->v_W, l->w_W);
   ReadKinematics(c, l);
+  ResolveVelocity(body, shadow, reading, c, world, l);
   const Vector3 current_W = water.ned().R_WN() * water.CurrentNed(l->position_ned[2]);
   for (int i = 0; i < 3; ++i) l->current_W[i] = current_W[i];
   RelativeVelocity(l);

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <LinearMath/btVector3.h>
 
@@ -71,29 +72,56 @@ class CompiledModel {
 /// The velocity a body was last given, in double, and what Bullet stored of it. When Bullet's
 /// velocity is still exactly what was stored (no contact, no user change), the substep continues
 /// from the double values, so a single-precision Bullet does not round away velocity changes below
-/// its resolution (slow approaches to a terminal or current velocity).
+/// its resolution (slow approaches to a terminal or current velocity). It also keeps the body-frame
+/// velocity ν_r⁺ the step ended with: read back through Bullet's single-precision rotation of the
+/// body, the world-frame velocity would turn by that rotation's rounding, and kinetic energy would
+/// drift by about 1e-8 per substep.
 struct VelocityShadow {
+  enum class Reading {
+    kBullet,   ///< no shadow (first substep, RefreshState): Bullet's velocity as it is
+    kOwn,      ///< Bullet holds what the action gave
+    kOutside,  ///< Bullet holds what the action gave plus changes made by others since
+  };
   double v_W[3] = {};
   double w_W[3] = {};
+  double nu_r[6] = {};       ///< ν_r⁺ in the body's next S axes, when has_nu_r
+  double current_W[3] = {};  ///< the current ν_r⁺ was relative to, W
+  bool has_nu_r = false;
   btVector3 stored_v_W{0, 0, 0};
   btVector3 stored_w_W{0, 0, 0};
   bool valid = false;
 
-  /// The body's velocity (of its origin, W): the shadow if Bullet still holds what it stored.
-  void Read(const btRigidBody& body, double* v_W, double* w_W) const;
-  /// After the impulses: remembers v_W, w_W (what the body should now hold) and what it holds.
-  void Remember(const btRigidBody& body, const double* v_W, const double* w_W);
+  /// The body's velocity (of its origin, W): the shadow's if Bullet still holds what it stored,
+  /// else Bullet's.
+  Reading Read(const btRigidBody& body, double* v_W, double* w_W) const;
+  /// After the impulses: remembers v_W, w_W (what the body should now hold), what it holds and,
+  /// unless null, ν_r⁺ (S) relative to current_W (W).
+  void Remember(const btRigidBody& body, const double* v_W, const double* w_W,
+                const double* nu_r = nullptr, const double* current_W = nullptr);
 };
+
+/// The velocity ν (over ground, S) a substep starts from, after ReadKinematics filled l's pose
+/// and l->nu from Bullet's velocity. kOwn: the shadow's. kOutside: the shadow's, plus the changes
+/// others made, re-mapped through M = M_RB + M_A (issue #13 item 3, docs/integration.md): a
+/// change Δ that Bullet made with its diagonal mass M_bt is the generalised impulse J = M_bt Δ
+/// (about the body origin, W), which moves the vehicle by M⁻¹ J (about O, S). Contacts are the
+/// exception: the part of Δ their impulses made (in `world`'s manifolds; none if world is null)
+/// is kept as Bullet made it, since it is the outcome of a non-penetration constraint solved with
+/// Bullet's mass. Not in the per-substep path of a body nobody else touches.
+void ResolveVelocity(const btRigidBody& body, const VelocityShadow& shadow,
+                     VelocityShadow::Reading reading, const SubstepConstants& c,
+                     const btCollisionWorld* world, SubstepLanes<double>* l);
 
 /// Reads a body for a substep: R_WB column-major, the origin's position, and its velocity
 /// through the shadow [m, m/s, rad/s], W.
-void ReadBody(const btRigidBody& body, const VelocityShadow& shadow, double* R_WB, double* p_WB,
-              double* v_W, double* w_W);
+VelocityShadow::Reading ReadBody(const btRigidBody& body, const VelocityShadow& shadow,
+                                 double* R_WB, double* p_WB, double* v_W, double* w_W);
 
 /// One vehicle's reading for a substep (the action's, and the fleet's state()): the body through
-/// the shadow, ReadKinematics, the current at O's depth and RelativeVelocity.
+/// the shadow, ReadKinematics, ResolveVelocity (with `world`'s contacts), the current at O's depth
+/// and RelativeVelocity.
 void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
-                 const Water& water, SubstepLanes<double>* l);
+                 const Water& water, const btCollisionWorld* world, SubstepLanes<double>* l);
 /// Sets the clock, pose, velocities and current of *s from a reading.
 void SetStateFromReading(const SubstepLanes<double>& l, const Water& water, VehicleState* s);
 
@@ -115,27 +143,35 @@ inline bool SameBits(const btVector3& a, const btVector3& b) {
   return std::memcmp(a.m_floats, b.m_floats, 3 * sizeof(btScalar)) == 0;
 }
 
-inline void VelocityShadow::Read(const btRigidBody& body, double* v_W, double* w_W) const {
+inline VelocityShadow::Reading VelocityShadow::Read(const btRigidBody& body, double* v_W,
+                                                    double* w_W) const {
   const btVector3& v = body.getLinearVelocity();
   const btVector3& w = body.getAngularVelocity();
-  if (valid && SameBits(v, stored_v_W) && SameBits(w, stored_w_W)) {
+  const bool own = SameBits(v, stored_v_W) && SameBits(w, stored_w_W);
+  if (valid && own) {
     for (int i = 0; i < 3; ++i) {
       v_W[i] = this->v_W[i];
       w_W[i] = this->w_W[i];
     }
-  } else {
-    for (int i = 0; i < 3; ++i) {
-      v_W[i] = double(v[i]);
-      w_W[i] = double(w[i]);
-    }
+    return Reading::kOwn;
   }
+  for (int i = 0; i < 3; ++i) {
+    v_W[i] = double(v[i]);
+    w_W[i] = double(w[i]);
+  }
+  return valid ? Reading::kOutside : Reading::kBullet;
 }
 
-inline void VelocityShadow::Remember(const btRigidBody& body, const double* v_W,
-                                     const double* w_W) {
+inline void VelocityShadow::Remember(const btRigidBody& body, const double* v_W, const double* w_W,
+                                     const double* nu_r, const double* current_W) {
   for (int i = 0; i < 3; ++i) {
     this->v_W[i] = v_W[i];
     this->w_W[i] = w_W[i];
+  }
+  has_nu_r = nu_r != nullptr;
+  if (has_nu_r) {
+    for (int i = 0; i < 6; ++i) this->nu_r[i] = nu_r[i];
+    for (int i = 0; i < 3; ++i) this->current_W[i] = current_W[i];
   }
   stored_v_W = body.getLinearVelocity();
   stored_w_W = body.getAngularVelocity();
@@ -145,15 +181,15 @@ inline void VelocityShadow::Remember(const btRigidBody& body, const double* v_W,
   valid = SameBits(body.getLinearFactor(), one) && SameBits(body.getAngularFactor(), one);
 }
 
-inline void ReadBody(const btRigidBody& body, const VelocityShadow& shadow, double* R_WB,
-                     double* p_WB, double* v_W, double* w_W) {
+inline VelocityShadow::Reading ReadBody(const btRigidBody& body, const VelocityShadow& shadow,
+                                        double* R_WB, double* p_WB, double* v_W, double* w_W) {
   const btTransform& X_WB = body.getWorldTransform();
   const btMatrix3x3& R = X_WB.getBasis();
   for (int j = 0; j < 3; ++j) {
     for (int i = 0; i < 3; ++i) R_WB[i + 3 * j] = double(R[i][j]);
     p_WB[j] = double(X_WB.getOrigin()[j]);
   }
-  shadow.Read(body, v_W, w_W);
+  return shadow.Read(body, v_W, w_W);
 }
 
 }  // namespace avalon::internal

@@ -58,14 +58,19 @@ struct SubstepConstants {
   double p_BoO_B[3] = {};  ///< O in B
   double gravity_W[3] = {};
   // Mass and hydrostatics (dry mass plus payloads, submerged part of the hull).
-  double M[36] = {};    ///< M_RB + M_A about O, S
+  double M[36] = {};    ///< M_RB + M_A about O, S, exactly symmetric
   double M_A[36] = {};  ///< about O, S
   bool added_mass_coriolis = true;
-  double mass = 0;          ///< [kg]
-  double r_g[3] = {};       ///< r_OG, S
-  double I_o[9] = {};       ///< rigid-body inertia about O, S
-  double buoyant_mass = 0;  ///< ρ ∇ of the submerged part [kg]
-  double r_b[3] = {};       ///< r_OB, S
+  // The Coriolis matrices are written with the isotropic parts split off (AddRigidBodyCoriolis,
+  // AddAddedMassCoriolis): ā the median of M_A's translational diagonal, ā_r of its rotational.
+  double M_A_coriolis[36] = {};     ///< M_A − diag(ā, ā, ā, ā_r, ā_r, ā_r), S
+  double added_mass_isotropic = 0;  ///< ā [kg]
+  double mass = 0;                  ///< [kg]
+  double r_g[3] = {};               ///< r_OG, S
+  double I_o[9] = {};               ///< rigid-body inertia about O, S
+  double I_o_coriolis[9] = {};      ///< I_o − ī·1, ī the median of I_o's diagonal, S
+  double buoyant_mass = 0;          ///< ρ ∇ of the submerged part [kg]
+  double r_b[3] = {};               ///< r_OB, S
   // Coefficient terms, grouped by the number of factors: those with n end at terms_end[n].
   const CompiledTerm* terms = nullptr;
   int terms_end[5] = {};
@@ -147,8 +152,13 @@ void AddSkew(K k, const T* a, int row, int col, T* A) {
 /// A += k C_RB(ω): the rigid-body Coriolis-centripetal matrix about O, independent of the linear
 /// velocity (Fossen 2011 eq. 3.57), blocks m S(ω), −m S(ω)S(r_g), m S(r_g)S(ω), −S(I_o ω), with
 /// S(a)S(b) = b aᵀ − (a·b) I. Skew-symmetric, so νᵀ C_RB ν = 0. A is a column-major 6×6.
+///
+/// The last block is written −S((I_o − ī·1) ω) (I_aniso = I_o − ī·1): S(ī ω) ω = 0, so C_RB(ν) ν
+/// is the same for any ī, but a linearly implicit step multiplies C_RB(ν) by another velocity ν⁺,
+/// and −S(ī ω) ν⁺ would be a spurious moment ī ν⁺ × ω. With ī the median of the diagonal, an
+/// isotropic (or, about its axis, an axisymmetric) inertia gives exactly no gyroscopic moment.
 template <class T>
-void AddRigidBodyCoriolis(double k, double m, const double* r_g, const double* I_o, const T* w,
+void AddRigidBodyCoriolis(double k, double m, const double* r_g, const double* I_aniso, const T* w,
                           T* A) {
   const double k_m = k * m;
   AddSkew(k_m, w, 0, 0, A);
@@ -162,20 +172,28 @@ void AddRigidBodyCoriolis(double k, double m, const double* r_g, const double* I
     }
   }
   T I_w[3];
-  Multiply3(I_o, w, I_w);
+  Multiply3(I_aniso, w, I_w);
   AddSkew(-k, I_w, 3, 3, A);
 }
 
 /// A += k C_A(ν_r): the added-mass Coriolis-centripetal matrix (Fossen 2011 eq. 6.43). With a1, a2
 /// the linear and angular parts of M_A ν_r, C_A = [0 −S(a1); −S(a1) −S(a2)]. Skew-symmetric; its
 /// −S(a1) ν1 block is the Munk moment.
+///
+/// The isotropic parts are split off as for C_RB: ā·1 of the translational block is written in
+/// the form C_RB uses for m·1 (ā S(ω) in the force rows, no moment), ā_r·1 of the rotational block
+/// is dropped (S(ā_r ω) ω = 0). C_A(ν) ν is unchanged, C_A stays skew-symmetric, and a sphere's
+/// C_A(ν) ν⁺ is exactly the force ā ω × v⁺ and no moment: the exact Munk moment of a sphere is 0.
+/// M_A_coriolis is M_A − diag(ā, ā, ā, ā_r, ā_r, ā_r) (SubstepConstants).
 template <class T>
-void AddAddedMassCoriolis(double k, const double* M_A, const T* nu_r, T* A) {
+void AddAddedMassCoriolis(double k, const double* M_A_coriolis, double isotropic, const T* nu_r,
+                          T* A) {
   T a[6];
   for (int i = 0; i < 6; ++i) {
-    a[i] = M_A[i] * nu_r[0];
-    for (int j = 1; j < 6; ++j) a[i] += M_A[i + 6 * j] * nu_r[j];
+    a[i] = M_A_coriolis[i] * nu_r[0];
+    for (int j = 1; j < 6; ++j) a[i] += M_A_coriolis[i + 6 * j] * nu_r[j];
   }
+  AddSkew(k * isotropic, nu_r + 3, 0, 0, A);
   AddSkew(-k, a, 0, 3, A);
   AddSkew(-k, a, 3, 0, A);
   AddSkew(-k, a + 3, 3, 3, A);
@@ -244,8 +262,9 @@ void AddCrossFlow(const CompiledStation* stations, int count, double scale, cons
 /// by lane. The result is false in a lane where a pivot is not within [10⁻⁶, 10⁶] times its
 /// (positive) diagonal entry, or x is not finite: that lane must be solved with pivoting.
 ///
-/// The substep's matrix M + dt (C − H) has M symmetric positive definite, C skew-symmetric and H a
-/// drag matrix, so its symmetric part is positive definite for any sensible substep. Elimination
+/// The substep's matrix M + dt (½C − H) has M symmetric positive definite, C skew-symmetric and H
+/// a drag matrix, so its symmetric part M − dt (H + Hᵀ)/2 is positive definite for any sensible
+/// substep, whatever the weight on C (a skew part never enters the symmetric part). Elimination
 /// then needs no pivoting: every Schur complement keeps a positive definite symmetric part, so
 /// every pivot is positive (Golub & Van Loan 2013 §4.4.1). Eigen's PartialPivLU costs about 1,600
 /// instructions for one 6×6; this about 400. A refused pivot shows a matrix outside that class (an
@@ -348,8 +367,8 @@ void RelativeVelocity(SubstepLanes<T>* l) {
   for (int i = 3; i < 6; ++i) l->nu_r[i] = l->nu[i];
 }
 
-/// The linear system of the substep's step (Step): work = [M + dt (C(ν_r) − H(ν_r)) column-major,
-/// dt × the explicit terms], rhs = M ν_r + dt (g + τ) + dt τ_explicit.
+/// The linear system of the substep's step (Step): work = [M + dt (½C(ν_r) − H(ν_r)) column-major,
+/// dt × the explicit terms], rhs = (M − ½dt C(ν_r)) ν_r + dt (g + τ) + dt τ_explicit.
 template <class T>
 void AssembleStep(const SubstepConstants& c, const SubstepLanes<T>& l, T* work, T* rhs) {
   const double dt = c.dt;
@@ -369,27 +388,35 @@ void AssembleStep(const SubstepConstants& c, const SubstepLanes<T>& l, T* work, 
     tau[3 + i] = weight_moment[i] + buoyancy_moment[i] + l.tau[3 + i];
   }
 
-  // The terms sum straight into work: M − dt H(ν_r), and dt × the explicit terms.
+  // The Coriolis terms by the trapezoidal rule, C(ν_r) (ν_r + ν_r⁺)/2: with C skew-symmetric and
+  // M symmetric, (ν_r⁺ + ν_r)ᵀ M (ν_r⁺ − ν_r) = −½dt (ν_r⁺ + ν_r)ᵀ C (ν_r⁺ + ν_r) = 0, so the step
+  // keeps ½νᵀMν exactly (backward Euler would take about ω²dt/2 of it per unit time). C is the
+  // sum of C_RB (in the relative-velocity form, valid for an irrotational current, Fossen 2011
+  // §10.3) and C_A. work starts as W = M + ½dt C; its transpose is M − ½dt C, so the right side's
+  // (M − ½dt C) ν_r costs what M ν_r did.
   const T* nu_r = l.nu_r;
   for (int i = 0; i < 36; ++i) work[i] = Splat<T>(c.M[i]);
+  AddRigidBodyCoriolis(0.5 * dt, c.mass, c.r_g, c.I_o_coriolis, nu_r + 3, work);
+  if (c.added_mass_coriolis) {
+    AddAddedMassCoriolis(0.5 * dt, c.M_A_coriolis, c.added_mass_isotropic, nu_r, work);
+  }
+  for (int i = 0; i < 6; ++i) {
+    T W_t_nu = work[6 * i] * nu_r[0];
+    for (int j = 1; j < 6; ++j) W_t_nu += work[j + 6 * i] * nu_r[j];
+    rhs[i] = W_t_nu + dt * tau[i];
+  }
+
+  // The damping stays fully implicit: the terms sum straight into work (− dt H(ν_r)) and dt × the
+  // explicit terms after it. With H a drag matrix the step cannot reverse a velocity
+  // (docs/integration.md).
   for (int i = kTermSumExplicit; i < kTermSumCount; ++i) work[i] = Splat<T>(0.0);
   SumTerms(c.terms, c.terms_end, c.scaled_coefficients, nu_r, l.controls, work);
   AddCrossFlow(c.stations, c.station_count, c.cross_flow_scale, nu_r, work);
-
-  // With C skew-symmetric, ν⁺ᵀ C ν⁺ = 0, so the Coriolis terms cannot add energy; with H a drag
-  // matrix the step cannot reverse a velocity (docs/integration.md). C is the sum of C_RB (in the
-  // relative-velocity form, valid for an irrotational current, Fossen 2011 §10.3) and C_A.
-  AddRigidBodyCoriolis(dt, c.mass, c.r_g, c.I_o, nu_r + 3, work);
-  if (c.added_mass_coriolis) AddAddedMassCoriolis(dt, c.M_A, nu_r, work);
-  for (int i = 0; i < 6; ++i) {
-    T M_nu = c.M[i] * nu_r[0];
-    for (int j = 1; j < 6; ++j) M_nu += c.M[i + 6 * j] * nu_r[j];
-    rhs[i] = M_nu + dt * tau[i] + work[kTermSumExplicit + i];
-  }
+  for (int i = 0; i < 6; ++i) rhs[i] += work[kTermSumExplicit + i];
 }
 
-/// The substep's dynamics: ν_r⁺ from the linearly implicit step
-///   (M + dt (C(ν_r) − H(ν_r))) ν_r⁺ = M ν_r + dt (g + τ) + dt τ_explicit,
+/// The substep's dynamics: ν_r⁺ from the linearly implicit step, trapezoidal in C
+///   (M + dt (½C(ν_r) − H(ν_r))) ν_r⁺ = (M − ½dt C(ν_r)) ν_r + dt (g + τ) + dt τ_explicit,
 /// then the velocity Bullet must hold for it and the impulses that give it.
 template <class T>
 void Step(const SubstepConstants& c, SubstepLanes<T>* l) {
