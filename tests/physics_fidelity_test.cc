@@ -6,7 +6,10 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
+#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include "avalon/effector.h"
@@ -112,6 +115,130 @@ TEST_P(TumblingSpheroid, KeepsItsKineticEnergy) {
 
 INSTANTIATE_TEST_SUITE_P(Rates, TumblingSpheroid, ::testing::Values(30, 60, 120, 240),
                          [](const auto& info) { return std::to_string(info.param) + "Hz"; });
+
+// Issue #13 defect 3: what others do to the body meets M_RB + M_A, not Bullet's mass.
+
+// A user's own action pushing the body with a constant force F (W), as F·dt impulses.
+class PlainPush final : public btActionInterface {
+ public:
+  PlainPush(btRigidBody* body, const btVector3& force_W) : body_(body), force_W_(force_W) {}
+  void updateAction(btCollisionWorld*, btScalar dt) override {
+    body_->applyCentralImpulse(force_W_ * dt);
+  }
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  btRigidBody* body_;
+  btVector3 force_W_;
+};
+
+TEST(OutsideForces, AConstantForceFromAPlainActionAcceleratesTheFullSurgeMass) {
+  // A neutral, undamped 4:1 spheroid pushed along its axis: u = F t / M11, M11 = m + A11 (and
+  // Bullet's absorbed mass is something else: the mean of the translational added masses).
+  const VehicleModel model = SpheroidModel(4.0, 1.0);
+  TestWorld world;
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50));
+  const double F = 500;
+  const Vector3 axis_W = action.state().R_WS.col(0);
+  PlainPush push(action.body(), ToBullet(Vector3(F * axis_W)));
+  world.world().addAction(&push);
+  const double T = 10;
+  world.Run(T, 1.0 / 60);
+  world.world().removeAction(&push);
+  const double M11 = action.mass_matrix()(0, 0);
+  ASSERT_GT(std::abs(M11 - action.body()->getMass()), 0.05 * M11)
+      << "the test must tell them apart";
+  // 1 %: the issue's bound; the velocity is exact to rounding, the position one substep behind.
+  EXPECT_NEAR(action.state().nu[kSurge], F * T / M11, 0.01 * F * T / M11);
+  EXPECT_LT(action.state().nu.tail<5>().norm(), 1e-6);
+}
+
+// Upward zero crossings of x(t), linearly interpolated.
+std::vector<double> UpwardCrossings(const std::vector<double>& t, const std::vector<double>& x) {
+  std::vector<double> crossings;
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (x[i - 1] < 0 && x[i] >= 0) {
+      crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-x[i - 1]) / (x[i] - x[i - 1]));
+    }
+  }
+  return crossings;
+}
+
+TEST(OutsideForces, ASpringConstraintOscillatesWithTheAddedMass) {
+  // A neutral sphere with M_A = 10 M_RB (its added mass scaled up) on a Bullet spring along
+  // north: T = 2π √((m + m_a) / k).
+  VehicleModel model = SphereModel(0.5, 1.0, 0.0);
+  model.added_mass.matrix *= 10 * model.mass.mass / model.added_mass.matrix(0, 0);
+  TestWorld world;
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50));
+  btRigidBody* body = action.body();
+  const double m_total = model.mass.mass + model.added_mass.matrix(0, 0);
+  const double expected = 4.0;  // [s]
+  const double k = m_total * std::pow(2 * kPi / expected, 2);
+  const btTransform anchor = body->getWorldTransform();
+  btTransform frame_in_body;
+  frame_in_body.setIdentity();
+  btGeneric6DofSpring2Constraint spring(*body, frame_in_body);
+  spring.setLinearLowerLimit(btVector3(1, 0, 0));  // free along x (lower > upper), fixed across
+  spring.setLinearUpperLimit(btVector3(-1, 0, 0));
+  spring.setAngularLowerLimit(btVector3(0, 0, 0));
+  spring.setAngularUpperLimit(btVector3(0, 0, 0));
+  spring.enableSpring(0, true);
+  spring.setStiffness(0, btScalar(k), false);
+  spring.setDamping(0, 0, false);
+  spring.setEquilibriumPoint(0, 0);
+  world.world().addConstraint(&spring);
+  // Displace it 0.2 m along the spring (the body's x axis) and let go.
+  const btVector3 axis_W = anchor.getBasis().getColumn(0);
+  btTransform start = anchor;
+  start.getOrigin() += btScalar(0.2) * axis_W;
+  body->setWorldTransform(start);
+  action.RefreshState();
+  std::vector<double> t, x;
+  const double h = 1.0 / 240;
+  for (int i = 0; i < int(5 * expected / h); ++i) {
+    world.Run(h, h);
+    t.push_back((i + 1) * h);
+    x.push_back(double((body->getWorldTransform().getOrigin() - anchor.getOrigin()).dot(axis_W)));
+  }
+  world.world().removeConstraint(&spring);
+  const std::vector<double> up = UpwardCrossings(t, x);
+  ASSERT_GE(up.size(), 3u);
+  const double period = (up.back() - up.front()) / double(up.size() - 1);
+  // 1 %: the issue's bound (with Bullet's mass, 1/11 of the total, the period would be 3.3 times
+  // shorter).
+  EXPECT_NEAR(period, expected, 0.01 * expected);
+}
+
+TEST(OutsideForces, ContactsKeepTheVelocityBulletSolvedFor) {
+  // Contacts are not re-mapped (docs/integration.md): a heavy sphere resting on a static floor
+  // stays on it, neither creeping in nor bouncing, and the floor carries its weight less buoyancy.
+  TestWorld world;
+  const double R = 0.5;
+  const VehicleModel model = SphereModel(R, 2.0, 0.47);
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50 - R - 0.002), {}, R);
+  btBoxShape floor_shape(btVector3(10, 10, 1));
+  btTransform floor_pose;
+  floor_pose.setIdentity();
+  // z up: the floor's top face at NED depth 50 (world z = −50).
+  floor_pose.setOrigin(btVector3(0, 0, -51));
+  btRigidBody floor(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &floor_shape));
+  floor.setWorldTransform(floor_pose);
+  world.world().addRigidBody(&floor);
+  world.Run(5.0, 1.0 / 240);
+  const double depth_0 = action.state().position_ned.z();
+  world.Run(10.0, 1.0 / 240);
+  world.world().removeRigidBody(&floor);
+  // Bullet's solver settles a resting contact to within its slop; 1 mm over 10 s, and no speed.
+  EXPECT_NEAR(action.state().position_ned.z(), depth_0, 1e-3);
+  EXPECT_NEAR(action.state().position_ned.z(), 50 - R, 0.02);
+  // The state holds the velocity the last substep gave, one substep of net weight, which the
+  // contact takes back in the next: (m − ρV) g dt / (m + m_a), no more.
+  const double m = model.mass.mass, m_a = model.added_mass.matrix(0, 0);
+  const double one_substep =
+      (m - kRho * model.hydrostatics.displaced_volume) * 9.81 / (m + m_a) / 240;
+  EXPECT_LT(action.state().Speed(), 1.01 * one_substep) << action.state().nu.transpose();
+}
 
 }  // namespace
 }  // namespace avalon
