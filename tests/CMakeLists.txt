@@ -45,6 +45,7 @@ if(AVALON_BUILD_TESTS)
     hydrodynamics_action_test.cc
     hydrodynamics_fleet_test.cc
     lifetime_test.cc
+    physics_fidelity_test.cc
     physics_validation_test.cc
     readme_example_test.cc
     substep_test.cc

@@ -1,0 +1,244 @@
+// Physics fidelity checks of issue #13 against nature: exact isotropic Coriolis terms, the energy
+// of a free tumble, outside forces meeting the full mass matrix, added mass through the surface,
+// and the Froude–Krylov force of an accelerating current. Every oracle is an analytic case or an
+// invariant; each runs in both Bullet precisions with its tolerance stated.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include "avalon/effector.h"
+#include "avalon/frames.h"
+#include "support/models.h"
+#include "support/test_world.h"
+
+namespace avalon {
+namespace {
+
+using testing::kPi;
+using testing::kRho;
+using testing::kSinglePrecision;
+using testing::SphereModel;
+using testing::SpheroidModel;
+using testing::TestWorld;
+
+// A constant wrench (S, about O) applied through the action.
+class ConstantWrench final : public Effector {
+ public:
+  explicit ConstantWrench(const Wrench& wrench) : wrench_(wrench) {}
+  std::string_view name() const override { return "constant wrench"; }
+  void Step(const EffectorContext&, EffectorOutput* out) override {
+    out->wrench.force += wrench_.force;
+    out->wrench.moment += wrench_.moment;
+  }
+
+ private:
+  Wrench wrench_;
+};
+
+// Issue #13 defect 1: a sphere's Munk moment is exactly zero (isotropic M_A), and so is the
+// gyroscopic moment of an isotropic inertia. A sphere moving sideways and pushed forward must never
+// rotate, whatever the force and velocity; the linearly implicit step once spun it up to 0.049
+// rad/s in 20 s.
+TEST(IsotropicBodies, ASpherePushedAcrossItsMotionNeverRotates) {
+  TestWorld world;
+  auto& action = world.AddVehicle(SphereModel(0.5, 1.0, 0.47), Vector3(0, 0, 50));
+  action.AddEffector(
+      std::make_unique<ConstantWrench>(Wrench{Vector3(500, -120, 80), Vector3::Zero()}));
+  Vector6 nu = Vector6::Zero();
+  nu[kSway] = 1.0;
+  nu[kHeave] = -0.3;
+  world.SetBodyVelocity(action, nu);
+  double w_max = 0;
+  for (int i = 0; i < 20 * 60; ++i) {
+    world.Run(1.0 / 60, 1.0 / 60);
+    w_max = std::max(w_max, action.state().nu.tail<3>().norm());
+  }
+  // The moment is zero in exact arithmetic and in floating point (every isotropic product
+  // cancels exactly), in both precisions.
+  EXPECT_LT(w_max, 1e-9);
+  EXPECT_GT(action.state().nu[kSurge], 1.0);  // it did accelerate forward
+}
+
+TEST(IsotropicBodies, ASpinningSphereUnderATorqueAcrossItsSpinDoesNotPrecess) {
+  // Euler's equations with I = ī·1: ī ω̇ = τ, no ω × Iω. Spun about x, torqued about z: ω_y stays 0
+  // and ω_z grows as τ t / ī (ī the rigid inertia; the sphere has no rotational added mass).
+  TestWorld world;
+  const VehicleModel model = SphereModel(0.5, 1.0, 0.0);
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50));
+  const double torque = 40;
+  action.AddEffector(
+      std::make_unique<ConstantWrench>(Wrench{Vector3::Zero(), Vector3(0, 0, torque)}));
+  Vector6 nu = Vector6::Zero();
+  nu[kRoll] = 2.0;
+  world.SetBodyVelocity(action, nu);
+  const double T = 10;
+  world.Run(T, 1.0 / 60);
+  EXPECT_LT(std::abs(action.state().nu[kPitch]), 1e-9);
+  EXPECT_NEAR(action.state().nu[kRoll], 2.0, 1e-9);
+  const double expected = torque * T / model.mass.inertia(2, 2);
+  EXPECT_NEAR(action.state().nu[kYaw], expected, 1e-6 * expected);
+}
+
+// Issue #13 defect 2: a torque-free, drag-free tumbling 6:1 spheroid keeps its kinetic energy. The
+// Coriolis matrices are skew-symmetric, so the exact motion conserves ½νᵀMν; the trapezoidal
+// treatment of C conserves it to rounding at any substep.
+class TumblingSpheroid : public ::testing::TestWithParam<int> {};
+
+TEST_P(TumblingSpheroid, KeepsItsKineticEnergy) {
+  const double rate = GetParam();
+  VehicleModel model = SpheroidModel(6.0, 1.0);
+  TestWorld world;
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 100));
+  Vector6 nu;
+  nu << 1.0, 0.3, -0.2, 0.4, 0.25, -0.3;
+  world.SetBodyVelocity(action, nu);
+  // The reference is the energy after the first substep: the velocity set in the world frame is
+  // carried unchanged through Bullet's first rotation of the body, before the action first acts.
+  world.Run(1.0 / rate, 1.0 / rate);
+  const double e0 = action.KineticEnergy();
+  double e_max = e0;
+  for (long step = 1, steps = std::lround(100 * rate); step < steps; ++step) {
+    world.Run(1.0 / rate, 1.0 / rate);
+    e_max = std::max(e_max, action.KineticEnergy());
+  }
+  // Issue #13's bound, in both precisions (measured: below 1e-12; backward Euler kept 0.688 of
+  // the energy at 30 Hz, 0.815 at 60 Hz, 0.895 at 120 Hz and 0.942 at 240 Hz).
+  EXPECT_NEAR(action.KineticEnergy() / e0, 1.0, 1e-6);
+  EXPECT_LE(e_max, e0 * (1 + 1e-6));
+}
+
+INSTANTIATE_TEST_SUITE_P(Rates, TumblingSpheroid, ::testing::Values(30, 60, 120, 240),
+                         [](const auto& info) { return std::to_string(info.param) + "Hz"; });
+
+// Issue #13 defect 3: what others do to the body meets M_RB + M_A, not Bullet's mass.
+
+// A user's own action pushing the body with a constant force F (W), as F·dt impulses.
+class PlainPush final : public btActionInterface {
+ public:
+  PlainPush(btRigidBody* body, const btVector3& force_W) : body_(body), force_W_(force_W) {}
+  void updateAction(btCollisionWorld*, btScalar dt) override {
+    body_->applyCentralImpulse(force_W_ * dt);
+  }
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  btRigidBody* body_;
+  btVector3 force_W_;
+};
+
+TEST(OutsideForces, AConstantForceFromAPlainActionAcceleratesTheFullSurgeMass) {
+  // A neutral, undamped 4:1 spheroid pushed along its axis: u = F t / M11, M11 = m + A11 (and
+  // Bullet's absorbed mass is something else: the mean of the translational added masses).
+  const VehicleModel model = SpheroidModel(4.0, 1.0);
+  TestWorld world;
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50));
+  const double F = 500;
+  const Vector3 axis_W = action.state().R_WS.col(0);
+  PlainPush push(action.body(), ToBullet(Vector3(F * axis_W)));
+  world.world().addAction(&push);
+  const double T = 10;
+  world.Run(T, 1.0 / 60);
+  world.world().removeAction(&push);
+  const double M11 = action.mass_matrix()(0, 0);
+  ASSERT_GT(std::abs(M11 - action.body()->getMass()), 0.05 * M11)
+      << "the test must tell them apart";
+  // 1 %: the issue's bound; the velocity is exact to rounding, the position one substep behind.
+  EXPECT_NEAR(action.state().nu[kSurge], F * T / M11, 0.01 * F * T / M11);
+  EXPECT_LT(action.state().nu.tail<5>().norm(), 1e-6);
+}
+
+// Upward zero crossings of x(t), linearly interpolated.
+std::vector<double> UpwardCrossings(const std::vector<double>& t, const std::vector<double>& x) {
+  std::vector<double> crossings;
+  for (size_t i = 1; i < x.size(); ++i) {
+    if (x[i - 1] < 0 && x[i] >= 0) {
+      crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-x[i - 1]) / (x[i] - x[i - 1]));
+    }
+  }
+  return crossings;
+}
+
+TEST(OutsideForces, ASpringConstraintOscillatesWithTheAddedMass) {
+  // A neutral sphere with M_A = 10 M_RB (its added mass scaled up) on a Bullet spring along
+  // north: T = 2π √((m + m_a) / k).
+  VehicleModel model = SphereModel(0.5, 1.0, 0.0);
+  model.added_mass.matrix *= 10 * model.mass.mass / model.added_mass.matrix(0, 0);
+  TestWorld world;
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50));
+  btRigidBody* body = action.body();
+  const double m_total = model.mass.mass + model.added_mass.matrix(0, 0);
+  const double expected = 4.0;  // [s]
+  const double k = m_total * std::pow(2 * kPi / expected, 2);
+  const btTransform anchor = body->getWorldTransform();
+  btTransform frame_in_body;
+  frame_in_body.setIdentity();
+  btGeneric6DofSpring2Constraint spring(*body, frame_in_body);
+  spring.setLinearLowerLimit(btVector3(1, 0, 0));  // free along x (lower > upper), fixed across
+  spring.setLinearUpperLimit(btVector3(-1, 0, 0));
+  spring.setAngularLowerLimit(btVector3(0, 0, 0));
+  spring.setAngularUpperLimit(btVector3(0, 0, 0));
+  spring.enableSpring(0, true);
+  spring.setStiffness(0, btScalar(k), false);
+  spring.setDamping(0, 0, false);
+  spring.setEquilibriumPoint(0, 0);
+  world.world().addConstraint(&spring);
+  // Displace it 0.2 m along the spring (the body's x axis) and let go.
+  const btVector3 axis_W = anchor.getBasis().getColumn(0);
+  btTransform start = anchor;
+  start.getOrigin() += btScalar(0.2) * axis_W;
+  body->setWorldTransform(start);
+  action.RefreshState();
+  std::vector<double> t, x;
+  const double h = 1.0 / 240;
+  for (int i = 0; i < int(5 * expected / h); ++i) {
+    world.Run(h, h);
+    t.push_back((i + 1) * h);
+    x.push_back(double((body->getWorldTransform().getOrigin() - anchor.getOrigin()).dot(axis_W)));
+  }
+  world.world().removeConstraint(&spring);
+  const std::vector<double> up = UpwardCrossings(t, x);
+  ASSERT_GE(up.size(), 3u);
+  const double period = (up.back() - up.front()) / double(up.size() - 1);
+  // 1 %: the issue's bound (with Bullet's mass, 1/11 of the total, the period would be 3.3 times
+  // shorter).
+  EXPECT_NEAR(period, expected, 0.01 * expected);
+}
+
+TEST(OutsideForces, ContactsKeepTheVelocityBulletSolvedFor) {
+  // Contacts are not re-mapped (docs/integration.md): a heavy sphere resting on a static floor
+  // stays on it, neither creeping in nor bouncing, and the floor carries its weight less buoyancy.
+  TestWorld world;
+  const double R = 0.5;
+  const VehicleModel model = SphereModel(R, 2.0, 0.47);
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50 - R - 0.002), {}, R);
+  btBoxShape floor_shape(btVector3(10, 10, 1));
+  btTransform floor_pose;
+  floor_pose.setIdentity();
+  // z up: the floor's top face at NED depth 50 (world z = −50).
+  floor_pose.setOrigin(btVector3(0, 0, -51));
+  btRigidBody floor(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &floor_shape));
+  floor.setWorldTransform(floor_pose);
+  world.world().addRigidBody(&floor);
+  world.Run(5.0, 1.0 / 240);
+  const double depth_0 = action.state().position_ned.z();
+  world.Run(10.0, 1.0 / 240);
+  world.world().removeRigidBody(&floor);
+  // Bullet's solver settles a resting contact to within its slop; 1 mm over 10 s, and no speed.
+  EXPECT_NEAR(action.state().position_ned.z(), depth_0, 1e-3);
+  EXPECT_NEAR(action.state().position_ned.z(), 50 - R, 0.02);
+  // The state holds the velocity the last substep gave, one substep of net weight, which the
+  // contact takes back in the next: (m − ρV) g dt / (m + m_a), no more.
+  const double m = model.mass.mass, m_a = model.added_mass.matrix(0, 0);
+  const double one_substep =
+      (m - kRho * model.hydrostatics.displaced_volume) * 9.81 / (m + m_a) / 240;
+  EXPECT_LT(action.state().Speed(), 1.01 * one_substep) << action.state().nu.transpose();
+}
+
+}  // namespace
+}  // namespace avalon
