@@ -7,7 +7,7 @@ target_link_libraries(avalon_demo_app PUBLIC avalon::avalon avalon::dis avalon_r
 avalon_set_warnings(avalon_demo_app)
 
 add_executable(avalon-demo app_main.cc)
-target_link_libraries(avalon-demo PRIVATE avalon_demo_app CLI11::CLI11)
+target_link_libraries(avalon-demo PRIVATE avalon_demo_app avalon_plots CLI11::CLI11)
 target_compile_definitions(avalon-demo PRIVATE AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 avalon_set_warnings(avalon-demo)
 install(TARGETS avalon-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

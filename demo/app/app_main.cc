@@ -33,6 +33,7 @@
 #include "avalon/scenario/scenario.h"
 #include "demo_scene.h"
 #include "demo_session.h"
+#include "plots.h"
 #include "render/camera.h"
 #include "render/controls.h"
 #include "render/image_io.h"
@@ -41,6 +42,7 @@
 #include "render/overlay.h"
 #include "render/progress_bar.h"
 #include "render/renderer.h"
+#include "render/skirt_camera.h"
 #include "render/video_writer.h"
 #include "render/window.h"
 
@@ -77,6 +79,7 @@ struct Options {
   bool no_video = false;
   bool grid = false;
   bool no_instruments = false;
+  bool no_skirt_camera = false;
   float ui_scale = 0;  // 0: by height
   int msaa = 1;
   bool dis_send = false;
@@ -85,6 +88,7 @@ struct Options {
   int dis_port = 3000;
   int exercise = 1;
   bool quiet = false;
+  bool plots = false;
 };
 
 double WallSeconds() {
@@ -163,14 +167,19 @@ struct Picture {
   avalon::Overlay& overlay;
   avalon::DemoScene& scene;
 
+  // marks: the skirt camera's marks from the simulation (nullptr: no local DSRV, no inset).
   void Draw(const avalon::UiState& ui, const avalon::OrbitState& orbit,
-            const avalon::InstrumentPanel& panel, int width, int height, double time, double dt,
-            float ui_scale, bool menu_bar, bool overlay_has_input,
-            std::vector<avalon::OperatorCommand>* menu_commands) {
+            avalon::InstrumentPanel& panel, const avalon::SkirtCameraMarks* marks, int width,
+            int height, double time, double dt, float ui_scale, bool menu_bar,
+            bool overlay_has_input, std::vector<avalon::OperatorCommand>* menu_commands) {
     avalon::ViewTargets targets;
     targets.X_W_dsrv = scene.dsrv_pose();
     targets.X_W_submarine = scene.submarine_pose();
     targets.up_W = scene.scene().up_W();
+    if (marks != nullptr) targets.seat_W = marks->seat_W;
+    // The instrument panel (about 390 px wide at UI scale 1) covers the left of the picture: the
+    // top and side views centre the DSRV in what is left.
+    if (ui.instruments) targets.framing_shift_x = std::min(0.35, 390.0 * ui_scale / width);
     avalon::DrawOptions options;
     options.show_grid = ui.grid;
     options.grid_centre_W = targets.X_W_dsrv.translation();
@@ -178,6 +187,14 @@ struct Picture {
     options.time = time;
     renderer.Draw(scene.scene(), avalon::ComputeCamera(ui.view, targets, orbit), options, width,
                   height);
+    // The skirt camera during the landing, in the lower-right corner.
+    panel.skirt_camera = avalon::SkirtCameraInset{};
+    const Eigen::Vector3d rim_W = targets.X_W_dsrv * Eigen::Vector3d(0, 0, avalon::kSkirtRimZ);
+    if (marks != nullptr && ui.skirt_camera && avalon::SkirtCameraWanted(rim_W, marks->seat_W)) {
+      panel.skirt_camera = avalon::ComputeSkirtInset(targets, *marks, width, height);
+      avalon::DrawSkirtCamera(&renderer, &scene.scene(), scene.ids(), targets, options,
+                              panel.skirt_camera, height);
+    }
     if (!overlay_has_input) overlay.BeginFrame(width, height, dt);
     avalon::OverlayOptions overlay_options;
     overlay_options.instruments = ui.instruments;
@@ -192,6 +209,19 @@ struct Picture {
 float UiScale(const Options& o, int height) {
   if (o.ui_scale > 0) return o.ui_scale;
   return std::clamp(float(height) / 720.0f, 0.75f, 2.0f);
+}
+
+// What the skirt camera marks: the target seat and the mating monitor's offset, tilt and height.
+avalon::SkirtCameraMarks SkirtMarks(const avalon::DemoSession& session,
+                                    const avalon::DemoScene& scene) {
+  avalon::SkirtCameraMarks marks;
+  marks.seat_W = session.runner().seat_center_W();
+  marks.seat_normal_W = scene.submarine_pose().linear().col(2);  // the mesh frame's up
+  const avalon::MatingMonitor& mating = session.runner().mating();
+  marks.offset = mating.offset();
+  marks.tilt = mating.tilt();
+  marks.rim_height = mating.rim_height();
+  return marks;
 }
 
 void WriteOutputs(const avalon::ScenarioSummary& summary, const fs::path& summary_path,
@@ -258,6 +288,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   if (!o.view.empty()) avalon::ParseViewMode(o.view.c_str(), &ui.view);
   ui.grid = o.grid;
   ui.instruments = !o.no_instruments;
+  ui.skirt_camera = !o.no_skirt_camera;
   std::string video_output;
   if (video) {
     context = std::make_unique<avalon::OffscreenContext>(o.width, o.height);
@@ -278,7 +309,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   panel.view_name = avalon::ViewModeName(ui.view);
   panel.time_scale = lapse;
   avalon::Frame frame;
-  avalon::ProgressBar progress(duration, std::cerr);
+  avalon::ProgressBar progress(duration, std::cerr, 40, avalon::ProgressStyleFor(stderr));
   const double wall_start = WallSeconds();
   std::vector<double> snapshots = o.snapshots;
   std::sort(snapshots.begin(), snapshots.end());
@@ -305,9 +336,10 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
       last_frame_wall = wall;
       last_frame_sim = t;
       scene->Place(session.DsrvMeshPose(), session.SubmarineMeshPose());
-      Picture{*renderer, *overlay, *scene}.Draw(ui, avalon::OrbitState{}, panel, o.width, o.height,
-                                                t, 1.0 / o.fps, UiScale(o, o.height), false, false,
-                                                nullptr);
+      const avalon::SkirtCameraMarks marks = SkirtMarks(session, *scene);
+      Picture{*renderer, *overlay, *scene}.Draw(ui, avalon::OrbitState{}, panel, &marks, o.width,
+                                                o.height, t, 1.0 / o.fps, UiScale(o, o.height),
+                                                false, false, nullptr);
       context->ReadFrame(&frame);
       if (writer) {
         writer->Write(frame);
@@ -338,8 +370,15 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   telemetry.flush();
   if (!telemetry)
     throw std::runtime_error("writing " + (out_dir / "telemetry.csv").string() + " failed");
+  telemetry.close();
   const avalon::ScenarioSummary summary = session.runner().Summary();
   WriteOutputs(summary, out_dir / "summary.txt", o.quiet);
+  std::vector<std::string> plots;
+  if (o.plots) {
+    plots =
+        avalon::WritePlots((out_dir / "telemetry.csv").string(), (out_dir / "summary.txt").string(),
+                           (out_dir / "plots").string(), summary.name);
+  }
 
   std::cerr << "avalon-demo: simulated " << summary.time << " s in " << wall << " s wall time\n";
   if (video) {
@@ -349,6 +388,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   for (const std::string& path : written) std::cerr << "  snapshot:  " << path << "\n";
   std::cerr << "  telemetry: " << (out_dir / "telemetry.csv").string() << "\n";
   std::cerr << "  summary:   " << (out_dir / "summary.txt").string() << "\n";
+  for (const std::string& path : plots) std::cerr << "  plot:      " << path << "\n";
   if (dis) std::cerr << "  DIS:       " << dis->pdus_sent() << " PDUs sent\n";
   return summary.passed ? 0 : 1;
 }
@@ -374,10 +414,11 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
   if (!o.view.empty()) avalon::ParseViewMode(o.view.c_str(), &ui.view);
   ui.grid = o.grid;
   ui.instruments = !o.no_instruments;
+  ui.skirt_camera = !o.no_skirt_camera;
   avalon::InstrumentPanel panel;
   panel.view_name = avalon::ViewModeName(ui.view);
   avalon::Frame frame;
-  avalon::ProgressBar progress(duration, std::cerr);
+  avalon::ProgressBar progress(duration, std::cerr, 40, avalon::ProgressStyleFor(stderr));
   const double start = WallSeconds();
   std::size_t most = 0;
   for (int i = 0;; ++i) {
@@ -392,9 +433,9 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
     FillPanelFromRemote(listener.entities(), scenario.seabed_depth, &panel);
     panel.sim_time = now;
     if (writer) {
-      Picture{renderer, overlay, scene}.Draw(ui, avalon::OrbitState{}, panel, o.width, o.height,
-                                             now, 1.0 / o.fps, UiScale(o, o.height), false, false,
-                                             nullptr);
+      Picture{renderer, overlay, scene}.Draw(ui, avalon::OrbitState{}, panel, nullptr, o.width,
+                                             o.height, now, 1.0 / o.fps, UiScale(o, o.height),
+                                             false, false, nullptr);
       context.ReadFrame(&frame);
       writer->Write(frame);
     }
@@ -444,6 +485,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
   if (!o.view.empty()) avalon::ParseViewMode(o.view.c_str(), &ui.view);
   ui.grid = o.grid;
   ui.instruments = !o.no_instruments;
+  ui.skirt_camera = !o.no_skirt_camera;
   ui.time_scale = o.time_scale;
   avalon::InstrumentPanel panel;
   std::vector<avalon::OperatorCommand> menu_commands;
@@ -498,9 +540,11 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
     window.FramebufferSize(&width, &height);
     if (width > 0 && height > 0) {
       window.BeginOverlayFrame(&overlay, dt);
-      Picture{renderer, overlay, scene}.Draw(ui, window.orbit(), panel, width, height,
-                                             panel.sim_time, dt, UiScale(o, height), true, true,
-                                             &menu_commands);
+      std::optional<avalon::SkirtCameraMarks> marks;
+      if (session) marks = SkirtMarks(*session, scene);
+      Picture{renderer, overlay, scene}.Draw(ui, window.orbit(), panel, marks ? &*marks : nullptr,
+                                             width, height, panel.sim_time, dt, UiScale(o, height),
+                                             true, true, &menu_commands);
     }
     window.SwapBuffers();
   }
@@ -587,6 +631,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--grid", o.grid, "show the thesis's reference grid around the DSRV");
   app.add_flag("--no-instruments", o.no_instruments, "hide the instrument panel");
+  app.add_flag("--no-skirt-camera", o.no_skirt_camera,
+               "do not show the skirt camera (the landing CCTV looking down the mating skirt; by "
+               "default an inset during the landing; F6 toggles it in the window)");
   app.add_option("--ui-scale", o.ui_scale, "instrument panel scale (default: by frame height)")
       ->check(finite)
       ->check(CLI::Range(0.25, 4.0));
@@ -598,6 +645,9 @@ int main(int argc, char** argv) {
       ->excludes(headless);
   app.add_flag("--exit-at-end", o.exit_at_end, "window: close when the scenario ends");
   app.add_flag("--no-video", o.no_video, "headless: simulate only (telemetry and summary)");
+  app.add_flag("--plots", o.plots,
+               "headless: also write PNG plots of the run into OUTPUT_DIR/plots (motion, "
+               "actuators, mating, with the mating phases shaded; python3-matplotlib)");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar, no summary on stdout");
   app.add_flag("--dis-send", o.dis_send,
                "publish the DSRV and the submarine as DIS 7 Entity State PDUs (UDP); headless "

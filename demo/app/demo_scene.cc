@@ -53,7 +53,7 @@ void DemoScene::PlaceDsrvModel(const Eigen::Isometry3d& X_W_dsrv) {
 
 void DemoScene::Place(const Eigen::Isometry3d& X_W_dsrv, const Eigen::Isometry3d& X_W_submarine) {
   PlaceDsrvModel(X_W_dsrv);
-  scene_.SetPose(ids_.submarine, X_W_submarine);
+  PlaceSubmarine(&scene_, ids_, X_W_submarine);
   submarine_pose_ = X_W_submarine;
 }
 
@@ -61,6 +61,7 @@ void DemoScene::HideVehicles() {
   scene_.SetVisible(ids_.dsrv, false);
   scene_.SetVisible(ids_.lamps, false);
   scene_.SetVisible(ids_.submarine, false);
+  scene_.SetVisible(ids_.seat_ring, false);
   for (const auto* pool : {&remote_dsrvs_, &remote_submarines_, &remote_others_}) {
     for (ObjectId id : *pool) scene_.SetVisible(id, false);
   }

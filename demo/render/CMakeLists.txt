@@ -21,6 +21,7 @@ add_library(avalon_render STATIC
   progress_bar.cc
   renderer.cc
   scene.cc
+  skirt_camera.cc
   video_writer.cc
   window.cc)
 add_library(avalon::render ALIAS avalon_render)

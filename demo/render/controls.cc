@@ -83,6 +83,8 @@ const std::vector<ControlBinding> kBindings = {
     {C::kHelpToggle, GLFW_KEY_H, "H", kNone, kNone, 0, "", "", "Show / hide this help"},
     {C::kInstrumentsToggle, GLFW_KEY_TAB, "Tab", kNone, kNone, 0, "", "",
      "Show / hide the instruments"},
+    {C::kSkirtCameraToggle, GLFW_KEY_F6, "F6", kNone, kNone, 0, "", "",
+     "Skirt camera (landing CCTV) inset on / off"},
 };
 
 constexpr const char* kCommandNames[kOperatorCommandCount] = {
@@ -124,6 +126,7 @@ constexpr const char* kCommandNames[kOperatorCommandCount] = {
     "autopilot_toggle",
     "help_toggle",
     "instruments_toggle",
+    "skirt_camera_toggle",
 };
 
 // Commands that step a setting, so holding the key keeps stepping it.
@@ -237,6 +240,9 @@ bool ApplyUiCommand(OperatorCommand command, UiState* state) {
       return true;
     case C::kInstrumentsToggle:
       state->instruments = !state->instruments;
+      return true;
+    case C::kSkirtCameraToggle:
+      state->skirt_camera = !state->skirt_camera;
       return true;
     case C::kPauseToggle:
       state->paused = !state->paused;

@@ -52,9 +52,10 @@ enum class OperatorCommand {
   kAutopilotToggle,         ///< docking autopilot on / off
   kHelpToggle,              ///< show / hide the controls help overlay
   kInstrumentsToggle,       ///< show / hide the instrument panel
+  kSkirtCameraToggle,       ///< the skirt camera inset during the landing on / off
 };
 inline constexpr int kOperatorCommandCount =
-    static_cast<int>(OperatorCommand::kInstrumentsToggle) + 1;
+    static_cast<int>(OperatorCommand::kSkirtCameraToggle) + 1;
 
 /// Short identifier of a command ("propulsor_rpm_up"), for logs and scripted input.
 const char* OperatorCommandName(OperatorCommand command);
@@ -113,9 +114,10 @@ class GamepadMapper {
 /// The display side of the app's state: what the commands that do not reach the vehicles change.
 struct UiState {
   ViewMode view = ViewMode::kChase;
-  bool grid = false;        ///< the reference grid
-  bool help = false;        ///< the controls help overlay
-  bool instruments = true;  ///< the instrument panel
+  bool grid = false;         ///< the reference grid
+  bool help = false;         ///< the controls help overlay
+  bool instruments = true;   ///< the instrument panel
+  bool skirt_camera = true;  ///< the skirt camera inset, shown during the landing
   bool paused = false;
   double time_scale = 1.0;  ///< simulated seconds per wall-clock second, in [1/16, 64]
   bool quit = false;

@@ -14,8 +14,7 @@ constexpr float kDsrvRadius = 1.2f;
 constexpr float kSubHalfLength = 55.0f;
 constexpr float kSubRadius = 5.0f;
 constexpr double kSeabedZ = -40.0;
-constexpr double kHatchX =
-    -10.0;  // the aft hatch seat, from the submarine's centre (features.toml)
+constexpr double kHatchX = kAftSeatX;  // the aft hatch seat, from the submarine's centre
 
 Eigen::Affine3f Translation(float x, float y, float z) {
   return Eigen::Affine3f(Eigen::Translation3f(x, y, z));
@@ -23,8 +22,10 @@ Eigen::Affine3f Translation(float x, float y, float z) {
 
 MeshData PrimitiveDsrv() {
   MeshData mesh = MakeEllipsoid({kDsrvHalfLength, kDsrvRadius, kDsrvRadius}, 40, 16);
-  // Mating skirt under the centre sphere, and the stern shroud around the propulsor.
-  AppendMesh(&mesh, MakeCylinder(0.8f, 0.9f, 24), Translation(0.0f, 0.0f, -1.9f));
+  // Mating skirt under the centre of the hull (rim at z = -1.8 as in features.toml), and the stern
+  // shroud around the propulsor.
+  AppendMesh(&mesh, MakeRing(float(kSkirtInnerRadius), 0.775f, 0.75f, 24),
+             Translation(0.0f, 0.0f, float(kSkirtRimZ)));
   Eigen::Affine3f shroud = Translation(-kDsrvHalfLength + 0.3f, 0, 0);
   shroud.rotate(Eigen::AngleAxisf(float(M_PI) / 2, Eigen::Vector3f::UnitY()));
   AppendMesh(&mesh, MakeCylinder(0.9f, 0.8f, 24), shroud);
@@ -38,9 +39,7 @@ MeshData PrimitiveSubmarine() {
   AppendMesh(&mesh, MakeBox({1.2f, 7.0f, 0.15f}), Translation(23.0f, 0, kSubRadius + 3.5f));
   AppendMesh(&mesh, MakeBox({2.5f, 0.2f, 4.0f}), Translation(-52.0f, 0, 0));
   AppendMesh(&mesh, MakeBox({2.5f, 4.0f, 0.2f}), Translation(-52.0f, 0, 0));
-  // Rescue seat around the aft hatch.
-  AppendMesh(&mesh, MakeCylinder(1.0f, 0.25f, 24),
-             Translation(float(kHatchX), 0, kSubRadius - 0.1f));
+  // The rescue seats are drawn as their own object (the seat ring), in their own paint.
   return mesh;
 }
 
@@ -126,15 +125,18 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
   R.linear() = settings.R_W_mesh;
   auto in_world = [&R](const Eigen::Isometry3d& X_mesh) { return R * X_mesh; };
 
+  // Materials chosen for contrast under water, where red goes first: a pale sand bed, a dark
+  // but not black hull that the floodlights and the daylight still model, a high-visibility
+  // seat ring, and a DSRV in light warm paint that stays distinct from the hull it lands on.
   Material sand;
-  sand.albedo = {0.42f, 0.38f, 0.30f};
+  sand.albedo = {0.50f, 0.46f, 0.38f};
   sand.specular = 0.02f;
   Material hull;
-  hull.albedo = {0.16f, 0.16f, 0.17f};
-  hull.specular = 0.25f;
-  hull.shininess = 40.0f;
+  hull.albedo = {0.20f, 0.22f, 0.24f};
+  hull.specular = 0.35f;
+  hull.shininess = 30.0f;
   Material dsrv_paint;
-  dsrv_paint.albedo = {0.85f, 0.42f, 0.10f};
+  dsrv_paint.albedo = {1.0f, 0.86f, 0.55f};
   dsrv_paint.specular = 0.35f;
   dsrv_paint.shininess = 48.0f;
   Material rust;
@@ -143,6 +145,10 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
   Material lamp;
   lamp.albedo = {0.9f, 0.9f, 0.8f};
   lamp.emissive = 3.0f;
+  Material seat_paint;  // white and yellow, as rescue seats are marked; a faint glow of its own
+  seat_paint.albedo = {1.0f, 0.92f, 0.45f};
+  seat_paint.specular = 0.2f;
+  seat_paint.emissive = 0.35f;
 
   DockingSceneIds ids;
   Eigen::Isometry3d seabed = Eigen::Isometry3d::Identity();
@@ -154,6 +160,14 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
   tower.translation() = Eigen::Vector3d(-60.0, 45.0, kSeabedZ);
   ids.tower = scene->AddObject(tower_mesh, rust, in_world(tower));
   ids.lamps = scene->AddObject(lamp_mesh, lamp, in_world(DefaultDsrvPose()));
+  // The aft hatch seat: a ring on the hull around the hatch, its top face at the seat face.
+  // 2 cm proud of the face, so it never fights the asset mesh's own seat for the depth buffer.
+  MeshData ring = MakeRing(float(kSeatInnerRadius) - 0.015f, float(kSeatOuterRadius), 0.32f, 48);
+  for (Eigen::Vector3f& p : ring.positions) p += Eigen::Vector3f(0, 0, -0.3f);
+  const MeshId ring_mesh = scene->AddMesh(std::move(ring));
+  Eigen::Isometry3d seat = DefaultSubmarinePose();
+  seat.translation() = AftSeatCentre(seat);
+  ids.seat_ring = scene->AddObject(ring_mesh, seat_paint, in_world(seat));
   // The thesis's underwater light (light.off), on the seabed abeam of the aft hatch.
   Eigen::Isometry3d post = Eigen::Isometry3d::Identity();
   post.translation() = Eigen::Vector3d(kHatchX - 6.0, 16.0, kSeabedZ);
@@ -200,6 +214,18 @@ DockingSceneIds BuildDockingScene(RenderScene* scene, const DockingSceneSettings
 void PlaceDsrv(RenderScene* scene, const DockingSceneIds& ids, const Eigen::Isometry3d& X_W_dsrv) {
   scene->SetPose(ids.dsrv, X_W_dsrv);
   scene->SetPose(ids.lamps, X_W_dsrv);
+}
+
+void PlaceSubmarine(RenderScene* scene, const DockingSceneIds& ids,
+                    const Eigen::Isometry3d& X_W_submarine) {
+  scene->SetPose(ids.submarine, X_W_submarine);
+  Eigen::Isometry3d X_W_seat = X_W_submarine;
+  X_W_seat.translation() = AftSeatCentre(X_W_submarine);
+  scene->SetPose(ids.seat_ring, X_W_seat);
+}
+
+Eigen::Vector3d AftSeatCentre(const Eigen::Isometry3d& X_W_submarine) {
+  return X_W_submarine * Eigen::Vector3d(kAftSeatX, 0, kSeatTopZ);
 }
 
 }  // namespace avalon

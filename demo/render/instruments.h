@@ -36,6 +36,27 @@ struct ThrusterState {
   float command = 0;      ///< in [-1, 1]: the commanded fraction of full thrust, signed
 };
 
+/// The skirt camera's picture-in-picture (the DSRV's landing CCTV), when shown: where it sits in
+/// the frame and the marks the overlay draws over it. Pixels, origin at the frame's top-left, y
+/// down. Filled by ComputeSkirtInset (skirt_camera.h).
+struct SkirtCameraInset {
+  bool shown = false;
+  float x = 0, y = 0, width = 0, height = 0;  ///< the inset's top-left corner and size [px]
+  /// The hatch seat as the camera sees it (a ring at the seat's centre, of the hatch opening's
+  /// radius), if in front of the camera.
+  bool seat_visible = false;
+  float seat_x = 0, seat_y = 0;  ///< [px] in the frame
+  float seat_radius = 0;         ///< [px]
+  /// Where the seat's normal points (a small ring): on the crosshair when skirt and seat are
+  /// square to each other, off it in the direction and by the size of the tilt.
+  bool tilt_visible = false;
+  float tilt_x = 0, tilt_y = 0;  ///< [px] in the frame
+  float rim_radius = 0;   ///< the skirt rim's opening as it will land, around the crosshair [px]
+  double offset = 0;      ///< rim centre to seat centre in the seat plane [m]
+  double tilt_deg = 0;    ///< skirt axis to seat normal [deg]
+  double rim_height = 0;  ///< rim above the seat face [m]
+};
+
 /// Everything the instrument panel shows. Angles in degrees are named so (marine convention:
 /// heading 0 north, 90 east; pitch positive bow up; roll positive starboard down).
 struct InstrumentPanel {
@@ -63,8 +84,9 @@ struct InstrumentPanel {
   bool autopilot = false;
   bool current_on = false;
   std::string view_name = "top";
-  StripChart depth_history;  ///< [m]
-  StripChart pitch_history;  ///< [deg]
+  SkirtCameraInset skirt_camera;  ///< the landing CCTV inset, when shown
+  StripChart depth_history;       ///< [m]
+  StripChart pitch_history;       ///< [deg]
 };
 
 }  // namespace avalon

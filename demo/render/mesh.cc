@@ -158,6 +158,34 @@ MeshData MakeCylinder(float radius, float length, int segments) {
   return mesh;
 }
 
+MeshData MakeRing(float inner_radius, float outer_radius, float height, int segments) {
+  MeshData mesh;
+  segments = std::max(segments, 3);
+  const Eigen::Vector3f top(0, 0, height);
+  for (int s = 0; s < segments; ++s) {
+    const float a0 = 2.0f * kPi * float(s) / float(segments);
+    const float a1 = 2.0f * kPi * float(s + 1) / float(segments);
+    const Eigen::Vector3f d0(std::cos(a0), std::sin(a0), 0);
+    const Eigen::Vector3f d1(std::cos(a1), std::sin(a1), 0);
+    // Outer and inner walls with smooth normals (the inner one facing the axis).
+    for (const float r : {outer_radius, inner_radius}) {
+      const float side = r == outer_radius ? 1.0f : -1.0f;
+      const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+      mesh.positions.insert(mesh.positions.end(), {r * d0, r * d1, r * d1 + top, r * d0 + top});
+      mesh.normals.insert(mesh.normals.end(), {side * d0, side * d1, side * d1, side * d0});
+      mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+    // Top and bottom faces, flat.
+    for (const Eigen::Vector3f& z : {top, Eigen::Vector3f::Zero().eval()}) {
+      const Eigen::Vector3f a = inner_radius * d0 + z, b = outer_radius * d0 + z;
+      const Eigen::Vector3f c = outer_radius * d1 + z, d = inner_radius * d1 + z;
+      AddFlatTriangle(&mesh, a, b, c);
+      AddFlatTriangle(&mesh, a, c, d);
+    }
+  }
+  return mesh;
+}
+
 MeshData MakeTerrain(float size, int divisions, float relief) {
   MeshData mesh;
   divisions = std::max(divisions, 1);

@@ -34,6 +34,9 @@ MeshData MakeBox(const Eigen::Vector3f& half_extents);
 MeshData MakeEllipsoid(const Eigen::Vector3f& radii, int segments = 32, int rings = 16);
 /// A closed cylinder of the given radius and length [m], axis along z, from z = 0 to z = length.
 MeshData MakeCylinder(float radius, float length, int segments = 32);
+/// A flat ring (annulus) of the given radii [m] and height [m], axis along z, from z = 0 to
+/// z = height: a hatch seat or a skirt rim. inner_radius < outer_radius.
+MeshData MakeRing(float inner_radius, float outer_radius, float height, int segments = 32);
 /// A square terrain patch in the x-y plane (z up) of side size [m], divisions cells a side, with
 /// gentle deterministic undulation of amplitude relief [m].
 MeshData MakeTerrain(float size, int divisions, float relief);

@@ -106,12 +106,19 @@ void DrawInstruments(const InstrumentPanel& p, float scale, float top) {
     Indicator("Ballast Pump Running", "Ballast Pump Stopped", p.ballast_pump_running);
     Indicator("Sea Valve Open", "Sea Valve Shut", p.sea_valve_open);
     ImGui::Separator();
-    ImGui::Text("Mating");
-    ImGui::SameLine(ImGui::GetFontSize() * 8.5f);
-    ImGui::TextColored(kWarn, "%s", p.mating_state.c_str());
-    ImGui::Text("Skirt pressure");
-    ImGui::SameLine(ImGui::GetFontSize() * 8.5f);
-    ImGui::Text("%.1f kPa", p.skirt_pressure / 1000.0);
+    // A table, not SameLine at a fixed offset: the label column is as wide as its longest label
+    // at every UI scale, so "Skirt pressure" never runs into its value.
+    if (ImGui::BeginTable("mating", 2, ImGuiTableFlags_SizingFixedFit)) {
+      ImGui::TableNextColumn();
+      ImGui::TextColored(kOff, "Mating");
+      ImGui::TableNextColumn();
+      ImGui::TextColored(kWarn, "%s", p.mating_state.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextColored(kOff, "Skirt pressure");
+      ImGui::TableNextColumn();
+      ImGui::Text("%.1f kPa", p.skirt_pressure / 1000.0);
+      ImGui::EndTable();
+    }
     ImGui::Separator();
     Chart("Depth", p.depth_history, "m");
     Chart("Pitch", p.pitch_history, "deg");
@@ -150,6 +157,45 @@ void DrawHelp(float scale) {
   ImGui::End();
 }
 
+// The skirt camera's marks over its inset: the skirt's axis as a crosshair, the rim's opening as a
+// ring around it, the hatch seat as a ring where the camera sees it (concentric when the offset
+// is zero), and a small ring where the seat's normal points (on the crosshair when square).
+void DrawSkirtCameraMarks(const SkirtCameraInset& s, float scale) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const ImVec2 a(s.x, s.y), b(s.x + s.width, s.y + s.height);
+  const ImVec2 c(s.x + 0.5f * s.width, s.y + 0.5f * s.height);
+  const float thick = std::max(1.0f, 1.5f * scale);
+  const ImU32 cross = IM_COL32(120, 255, 160, 230);
+  const ImU32 seat = IM_COL32(255, 220, 60, 255);
+  const ImU32 tilt = IM_COL32(255, 90, 200, 255);
+  draw->PushClipRect(a, b, true);
+  const float arm = 0.12f * s.height;
+  const float gap = 0.025f * s.height;
+  draw->AddLine(ImVec2(c.x - arm, c.y), ImVec2(c.x - gap, c.y), cross, thick);
+  draw->AddLine(ImVec2(c.x + gap, c.y), ImVec2(c.x + arm, c.y), cross, thick);
+  draw->AddLine(ImVec2(c.x, c.y - arm), ImVec2(c.x, c.y - gap), cross, thick);
+  draw->AddLine(ImVec2(c.x, c.y + gap), ImVec2(c.x, c.y + arm), cross, thick);
+  if (s.rim_radius > 1) draw->AddCircle(c, s.rim_radius, cross, 48, thick);
+  if (s.seat_visible && s.seat_radius > 1) {
+    draw->AddCircle(ImVec2(s.seat_x, s.seat_y), s.seat_radius, seat, 48, 2 * thick);
+  }
+  if (s.tilt_visible) {
+    const ImVec2 t(s.tilt_x, s.tilt_y);
+    draw->AddLine(c, t, tilt, thick);
+    draw->AddCircle(t, 0.03f * s.height, tilt, 24, thick);
+  }
+  char text[128];
+  std::snprintf(text, sizeof text, "SKIRT CAMERA\nrim %.2f m  offset %.2f m  tilt %.1f deg",
+                s.rim_height, s.offset, s.tilt_deg);
+  const ImVec2 at(s.x + 6 * scale, s.y + 4 * scale);
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  draw->AddRectFilled(ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + size.x + 3, at.y + size.y + 1),
+                      IM_COL32(0, 0, 0, 140));
+  draw->AddText(at, IM_COL32(220, 255, 230, 255), text);
+  draw->PopClipRect();
+  draw->AddRect(a, b, IM_COL32(200, 210, 215, 200), 0.0f, 0, thick);
+}
+
 void DrawMenus(const InstrumentPanel& p, std::vector<OperatorCommand>* commands) {
   auto item = [commands](const char* label, OperatorCommand command, bool selected) {
     if (ImGui::MenuItem(label, BindingFor(command).key_label, selected) && commands != nullptr) {
@@ -166,6 +212,7 @@ void DrawMenus(const InstrumentPanel& p, std::vector<OperatorCommand>* commands)
     ImGui::Separator();
     item("Reference Grid", OperatorCommand::kGridToggle, false);
     item("Instruments", OperatorCommand::kInstrumentsToggle, false);
+    item("Skirt camera", OperatorCommand::kSkirtCameraToggle, p.skirt_camera.shown);
     item("Help", OperatorCommand::kHelpToggle, false);
     ImGui::EndMenu();
   }
@@ -251,6 +298,7 @@ void Overlay::DrawContents(const InstrumentPanel& panel, const OverlayOptions& o
                            std::vector<OperatorCommand>* commands) {
   const float scale = options.ui_scale > 0 ? options.ui_scale : 1.0f;
   if (options.menu_bar) DrawMenus(panel, commands);
+  if (panel.skirt_camera.shown) DrawSkirtCameraMarks(panel.skirt_camera, scale);
   if (options.instruments) {
     DrawInstruments(panel, scale, options.menu_bar ? ImGui::GetFrameHeight() : 0.0f);
   }

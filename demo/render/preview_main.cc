@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
       constexpr double kFps = 15.0;
       constexpr int kFrames = 90;
       avalon::VideoWriter video(orbit_video, width, height, kFps);
-      avalon::ProgressBar progress(kFrames, std::cerr);
+      avalon::ProgressBar progress(kFrames, std::cerr, 40, avalon::ProgressStyleFor(stderr));
       avalon::OrbitState orbit;
       panel.view_name = "orbit";
       for (int i = 0; i < kFrames; ++i) {

@@ -81,9 +81,14 @@ vec3 Fog(vec3 colour, vec3 p) {
   return colour * transmittance + WaterColour(d / max(dist, 1e-4)) * (1.0 - transmittance);
 }
 
+uniform float u_exposure;
+
 vec4 Display(vec3 c) {
-  // Soft filmic shoulder, then a gamma of 2 (sqrt is far cheaper than pow under llvmpipe).
-  c = c / (1.0 + 0.6 * c);
+  // Exposure, then the ACES filmic curve (Narkowicz 2015's fit: a toe that keeps the dark water
+  // from crushing to black, a shoulder that rolls the floodlit patches off instead of clipping),
+  // then a gamma of 2 (sqrt is far cheaper than pow under llvmpipe).
+  c *= u_exposure;
+  c = (c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14);
   return vec4(sqrt(clamp(c, 0.0, 1.0)), 1.0);
 }
 )";
@@ -104,9 +109,14 @@ out vec3 v_scatter;
 out vec3 v_fog_colour;
 out vec3 v_transmittance;
 out vec3 v_lamp[4];
+out vec3 v_ambient;
+uniform vec3 u_downwelling;
 void main() {
   vec4 p = u_model * vec4(a_position, 1.0);
   v_position = p.xyz;
+  // Downwelling daylight, attenuated per channel with depth below the camera (Beer-Lambert).
+  float below_eye = clamp(dot(u_eye - p.xyz, u_up), -20.0, 60.0);
+  v_ambient = u_ambient * exp(-u_downwelling * below_eye) * mix(vec3(0.4), 3.0 * u_water, 0.35);
   v_normal = mat3(u_normal_matrix) * a_normal;
   v_scatter = BeamScatter(p.xyz);
   vec3 d = p.xyz - u_eye;
@@ -131,6 +141,7 @@ in vec3 v_scatter;
 in vec3 v_fog_colour;
 in vec3 v_transmittance;
 in vec3 v_lamp[4];
+in vec3 v_ambient;
 uniform vec3 u_albedo;
 uniform float u_specular;
 uniform float u_shininess;
@@ -142,7 +153,7 @@ void main() {
   vec3 v = normalize(u_eye - v_position);
   float sky = 0.5 + 0.5 * dot(n, u_up);
   // Dim daylight from above, already tinted by the water it came through.
-  vec3 ambient = u_ambient * mix(vec3(0.35), 3.0 * u_water, 0.6) * (0.25 + 0.75 * sky);
+  vec3 ambient = v_ambient * (0.25 + 0.75 * sky);
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
   for (int i = 0; i < u_light_count; ++i) {
@@ -211,8 +222,7 @@ void main() {
   vec3 d = v_position - u_eye;
   // Lines and particles are faint self-lit marks: they fade more slowly than reflected light.
   vec3 transmittance = exp(-0.35 * u_view_extinction * length(d));
-  vec3 c = v_colour.rgb * transmittance;
-  frag_colour = vec4(pow(clamp(c / (1.0 + 0.6 * c), 0.0, 1.0), vec3(1.0 / 2.2)),
+  frag_colour = vec4(Display(v_colour.rgb * transmittance).rgb,
                      v_colour.a * dot(transmittance, vec3(0.2, 0.5, 0.3)));
 }
 )";
@@ -288,12 +298,38 @@ class RendererImpl {
     const bool multisample = samples_ > 1 && EnsureTargets(width, height);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, multisample ? msaa_fbo_ : target);
     gl_.Viewport(0, 0, width, height);
+    gl_.Disable(GL_SCISSOR_TEST);
+    DrawInViewport(scene, camera, options, width, height);
+    if (multisample) {
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+      gl_.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+    }
+  }
+
+  void DrawInset(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
+                 int x, int y, int width, int height, unsigned target) {
+    if (width <= 0 || height <= 0) return;
+    UploadNewMeshes(scene);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
+    gl_.Viewport(x, y, width, height);
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(x, y, width, height);
+    DrawInViewport(scene, camera, options, width, height);
+    gl_.Disable(GL_SCISSOR_TEST);
+  }
+
+ private:
+  // Clears the current viewport (within the scissor, if on) and draws the scene into it.
+  void DrawInViewport(const RenderScene& scene, const CameraPose& camera,
+                      const DrawOptions& options, int width, int height) {
     gl_.Enable(GL_DEPTH_TEST);
     gl_.DepthFunc(GL_LEQUAL);
     gl_.DepthMask(GL_TRUE);
     gl_.Disable(GL_BLEND);
     gl_.Disable(GL_CULL_FACE);
-    gl_.Disable(GL_SCISSOR_TEST);
     gl_.ClearColor(0, 0, 0, 1);
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -303,7 +339,10 @@ class RendererImpl {
     SetWaterUniforms(mesh_program_, scene, camera, options.look);
     gl_.UniformMatrix4fv(mesh_program_.Uniform("u_view_projection"), 1, GL_FALSE,
                          view_projection.data());
-    for (const RenderObject& object : scene.objects()) {
+    // Last added first: the scenes add the seabed before the vehicles on it, so drawing it last
+    // lets the depth test reject its pixels behind them before they are shaded.
+    for (auto it = scene.objects().rbegin(); it != scene.objects().rend(); ++it) {
+      const RenderObject& object = *it;
       if (!object.visible || object.mesh >= meshes_.size()) continue;
       const GpuMesh& mesh = meshes_[object.mesh];
       Eigen::Matrix4d model = object.X_WO.matrix();
@@ -338,16 +377,8 @@ class RendererImpl {
 
     gl_.BindVertexArray(0);
     gl_.UseProgram(0);
-    if (multisample) {
-      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-      gl_.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, target);
-    }
   }
 
- private:
   void ReleaseMeshes() {
     for (GpuMesh& m : meshes_) {
       gl_.DeleteVertexArrays(1, &m.vao);
@@ -447,6 +478,9 @@ class RendererImpl {
     gl_.Uniform3fv(program.Uniform("u_view_extinction"), 1, view_extinction.data());
     gl_.Uniform1f(program.Uniform("u_ambient"), std::max(look.ambient, 0.0f));
     gl_.Uniform1f(program.Uniform("u_beam_scatter"), std::max(look.beam_scatter, 0.0f));
+    gl_.Uniform1f(program.Uniform("u_exposure"), std::max(look.exposure, 0.0f));
+    const Eigen::Vector3f downwelling = look.downwelling_attenuation.cwiseMax(0.0f);
+    gl_.Uniform3fv(program.Uniform("u_downwelling"), 1, downwelling.data());
     const int count = int(std::min(scene.lights().size(), RenderScene::kMaxLights));
     float pos[12] = {}, dir[12] = {}, colour[12] = {}, cos_inner[4] = {}, cos_outer[4] = {},
           range[4] = {};
@@ -564,6 +598,12 @@ Renderer::~Renderer() = default;
 void Renderer::Draw(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
                     int width, int height, unsigned target_framebuffer) {
   impl_->Draw(scene, camera, options, width, height, target_framebuffer);
+}
+
+void Renderer::DrawInset(const RenderScene& scene, const CameraPose& camera,
+                         const DrawOptions& options, int x, int y, int width, int height,
+                         unsigned target_framebuffer) {
+  impl_->DrawInset(scene, camera, options, x, y, width, height, target_framebuffer);
 }
 
 const internal::GlApi& Renderer::gl() const { return impl_->gl(); }

@@ -16,9 +16,16 @@ namespace avalon {
 struct UnderwaterLook {
   Eigen::Vector3f water_colour{0.010f, 0.075f, 0.095f};  ///< colour of distant water, linear RGB
   Eigen::Vector3f extinction{0.16f, 0.045f, 0.040f};     ///< per-channel extinction [1/m], >= 0
-  float ambient = 0.25f;      ///< dim downwelling daylight left at depth, >= 0 (0: none)
+  /// Diffuse attenuation of the downwelling light [1/m] per channel (red first): a surface deeper
+  /// than the camera gets less ambient light, and bluer; one above it more. Relative to the
+  /// camera's depth, so the exposure follows the camera as a diver's eye would.
+  Eigen::Vector3f downwelling_attenuation{0.030f, 0.012f, 0.010f};
+  float ambient = 0.45f;      ///< dim downwelling daylight left at depth, >= 0 (0: none)
   float beam_scatter = 1.0f;  ///< strength of the visible floodlight beams in the water, >= 0
   float marine_snow = 1.0f;   ///< density of drifting particles, 0 disables
+  /// Linear scale before the filmic tone curve (ACES, Narkowicz's fit): 1 leaves the scene's
+  /// radiance as is; higher opens up the dark water without clipping the floodlit patches.
+  float exposure = 1.8f;
 };
 
 /// Per-frame drawing options.
@@ -55,6 +62,12 @@ class Renderer {
   /// pixels. Uploads meshes added since the last call. Never throws.
   void Draw(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
             int width, int height, unsigned target_framebuffer = 0);
+
+  /// Renders the scene into the rectangle of width × height pixels whose lower-left corner is
+  /// (x, y) in framebuffer target_framebuffer, leaving the rest of it as it was: a
+  /// picture-in-picture over a frame already drawn (without MSAA). Never throws.
+  void DrawInset(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
+                 int x, int y, int width, int height, unsigned target_framebuffer = 0);
 
   const internal::GlApi& gl() const;
 

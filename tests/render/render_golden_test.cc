@@ -3,6 +3,7 @@
 //
 // Regenerate the golden PNGs after an intended change of look (then look at them before
 // committing):  AVALON_UPDATE_GOLDEN=1 ./render_golden_test   (writes tests/render/golden/*.png)
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 #include "render/offscreen.h"
 #include "render/overlay.h"
 #include "render/renderer.h"
+#include "render/skirt_camera.h"
 
 namespace avalon {
 namespace {
@@ -81,6 +83,38 @@ class RenderTest : public ::testing::Test {
 
   Frame RenderView(ViewMode view) {
     return Render(scene_, ComputeCamera(view, targets_, OrbitState{}), options_);
+  }
+
+  // The DSRV with its rim `height` above the aft seat, 0.3 m to port and yawed 5 degrees, seen
+  // in the side view with the skirt camera's inset and its marks (the overlay at UI scale 0.4).
+  Frame RenderLanding(double height) {
+    const Eigen::Isometry3d X_sub = targets_.X_W_submarine;
+    const Eigen::Vector3d seat = AftSeatCentre(X_sub);
+    Eigen::Isometry3d X_dsrv = Eigen::Isometry3d::Identity();
+    X_dsrv.linear() = Eigen::AngleAxisd(0.087, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X_dsrv.translation() = seat + Eigen::Vector3d(0, 0.3, height - kSkirtRimZ);
+    PlaceDsrv(&scene_, ids_, X_dsrv);
+    targets_.X_W_dsrv = X_dsrv;
+    SkirtCameraMarks marks;
+    marks.seat_W = seat;
+    marks.seat_normal_W = X_sub.linear().col(2);
+    marks.offset = 0.3;
+    marks.tilt = 0.0;
+    marks.rim_height = height;
+    renderer_->Draw(scene_, ComputeCamera(ViewMode::kSide, targets_, OrbitState{}), options_,
+                    kWidth, kHeight);
+    InstrumentPanel panel;
+    panel.skirt_camera = ComputeSkirtInset(targets_, marks, kWidth, kHeight);
+    DrawSkirtCamera(renderer_, &scene_, ids_, targets_, options_, panel.skirt_camera, kHeight);
+    OverlayOptions overlay_options;
+    overlay_options.ui_scale = 0.4f;
+    overlay_options.instruments = false;
+    overlay_->BeginFrame(kWidth, kHeight, 1.0 / 30.0);
+    overlay_->Draw(panel, overlay_options, nullptr);
+    overlay_->EndFrame();
+    Frame frame;
+    context_->ReadFrame(&frame);
+    return frame;
   }
 
   static double MeanLuma(const Frame& f, int x0, int y0, int x1, int y1) {
@@ -159,6 +193,51 @@ TEST_F(RenderGolden, GridAndInstrumentsMatchGolden) {
       Render(scene_, ComputeCamera(ViewMode::kChase, targets_, OrbitState{}), options_, &panel));
 }
 
+// The DSRV 3 m above the aft seat, 0.3 m to port and yawed 5 degrees, in the landing: the side
+// view with the skirt camera's inset and its marks.
+TEST_F(RenderGolden, SkirtCameraInsetMatchesGolden) {
+  ExpectMatchesGolden("side_skirt_camera", RenderLanding(3.0));
+}
+
+TEST_F(RenderGolden, MetricNoticesAMissingDsrv) {
+  const Frame golden = ReadPng(GoldenPath("side"));
+  scene_.SetVisible(ids_.dsrv, false);
+  scene_.SetVisible(ids_.lamps, false);
+  const testing::ImageDifference d = testing::Compare(RenderView(ViewMode::kSide), golden, kFactor);
+  EXPECT_TRUE(Differs(d)) << d.Describe();
+}
+
+TEST_F(RenderGolden, MetricNoticesAMissingSubmarine) {
+  const Frame golden = ReadPng(GoldenPath("top"));
+  scene_.SetVisible(ids_.submarine, false);
+  scene_.SetVisible(ids_.seat_ring, false);
+  const testing::ImageDifference d = testing::Compare(RenderView(ViewMode::kTop), golden, kFactor);
+  EXPECT_TRUE(Differs(d)) << d.Describe();
+}
+
+TEST_F(RenderGolden, MetricNoticesABlackFrame) {
+  for (const char* name : {"top", "side", "dsrv", "chase", "orbit", "side_skirt_camera"}) {
+    const Frame golden = ReadPng(GoldenPath(name));
+    Frame black = golden;
+    for (std::size_t i = 0; i < black.rgba.size(); i += 4) {
+      black.rgba[i] = black.rgba[i + 1] = black.rgba[i + 2] = 0;
+    }
+    const testing::ImageDifference d = testing::Compare(black, golden, kFactor);
+    EXPECT_TRUE(Differs(d)) << name << ": " << d.Describe();
+  }
+}
+
+TEST_F(RenderGolden, MetricNoticesTheSkirtCameraLookingAtNothing) {
+  // The inset with the seat and the hull gone (as if the skirt camera looked the wrong way).
+  const Frame golden = ReadPng(GoldenPath("side_skirt_camera"));
+  scene_.SetVisible(ids_.seat_ring, false);
+  scene_.SetVisible(ids_.submarine, false);
+  scene_.SetVisible(ids_.seabed, false);
+  const Frame broken = RenderLanding(3.0);
+  const testing::ImageDifference d = testing::Compare(broken, golden, kFactor);
+  EXPECT_TRUE(Differs(d)) << d.Describe();
+}
+
 TEST_F(RenderGolden, MetricTellsViewsApart) {
   // The tolerance is loose enough for rasteriser noise but not for a different picture.
   const testing::ImageDifference d =
@@ -220,7 +299,9 @@ TEST_F(RenderInvariant, FogFadesAnObjectIntoTheWaterWithDistance) {
   EXPECT_GT(near, 60.0);
   EXPECT_GT(near, mid);
   EXPECT_GT(mid, far);
-  EXPECT_LT(std::abs(far), 3.0);
+  // Under 1 % transmittance left at 120 m; the exposure and the display gamma, steep near black,
+  // still show that as a few levels of 255, invisible beside the 60+ at 5 m.
+  EXPECT_LT(std::abs(far), 5.0);
 }
 
 TEST_F(RenderInvariant, FloodlightsLightTheSeabedUnderTheDsrv) {
@@ -295,6 +376,88 @@ TEST_F(RenderInvariant, InstrumentOverlayDrawsInTheTopLeftCorner) {
   }
   EXPECT_GT(changed_top_left, 20);
   EXPECT_EQ(changed_right, 0);
+}
+
+// Readability at the moment of contact, in the side view at 960x540 (the demo's default size):
+// the DSRV's pixels (where the picture changes when the DSRV's hull is hidden, its lights left
+// on) against the background around them. Michelson contrast of the mean luma (Y' = 0.299 R +
+// 0.587 G + 0.114 B of the displayed values) of the DSRV and of a band around its bounding box,
+// and the fraction of the frame it covers.
+//   Thresholds: contrast >= 0.18 (a shape clearly set off, not a dim silhouette; measured 0.21
+//   with this look); coverage >= 4 % of the frame (the wide view no longer shows a 110 m hull
+//   at a tiny scale; measured 5.6 %).
+TEST(RenderReadability, DsrvStandsOutAndFillsThePictureAtContact) {
+  constexpr int kW = 960;
+  constexpr int kH = 540;
+  OffscreenContext context(kW, kH);
+  Renderer renderer(OffscreenContext::Loader());
+  RenderScene scene;
+  DockingSceneSettings settings;
+  settings.mesh_dir = std::string(AVALON_SOURCE_DIR) + "/assets/meshes";  // the demo's meshes
+  const DockingSceneIds ids = BuildDockingScene(&scene, settings);
+  ViewTargets targets;
+  targets.X_W_submarine = scene.object(ids.submarine).X_WO;
+  targets.up_W = scene.up_W();
+  Eigen::Isometry3d X_dsrv = Eigen::Isometry3d::Identity();
+  X_dsrv.translation() = AftSeatCentre(targets.X_W_submarine) - Eigen::Vector3d(0, 0, kSkirtRimZ);
+  PlaceDsrv(&scene, ids, X_dsrv);
+  targets.X_W_dsrv = X_dsrv;
+  DrawOptions options;
+  options.look.marine_snow = 0;  // particles in front of the hull are not the hull
+  const CameraPose camera = ComputeCamera(ViewMode::kSide, targets, OrbitState{});
+  auto render = [&] {
+    renderer.Draw(scene, camera, options, kW, kH);
+    Frame f;
+    context.ReadFrame(&f);
+    return f;
+  };
+  const Frame with = render();
+  scene.SetVisible(ids.dsrv, false);
+  scene.SetVisible(ids.lamps, false);
+  const Frame without = render();
+  auto luma = [](const std::uint8_t* p) { return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]; };
+  std::vector<char> mask(std::size_t(kW * kH), 0);
+  int x0 = kW, y0 = kH, x1 = -1, y1 = -1;
+  double dsrv_sum = 0;
+  long dsrv_count = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const std::uint8_t* a = with.Pixel(x, y);
+      const std::uint8_t* b = without.Pixel(x, y);
+      const int diff =
+          std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+      if (diff <= 3) continue;
+      mask[std::size_t(y * kW + x)] = 1;
+      dsrv_sum += luma(a);
+      ++dsrv_count;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  ASSERT_GT(dsrv_count, 0) << "the DSRV is not in the picture";
+  // The background: a band a quarter of the box's height wide around the box, minus the DSRV.
+  const int band = std::max(4, (y1 - y0) / 4);
+  double bg_sum = 0;
+  long bg_count = 0;
+  for (int y = std::max(0, y0 - band); y <= std::min(kH - 1, y1 + band); ++y) {
+    for (int x = std::max(0, x0 - band); x <= std::min(kW - 1, x1 + band); ++x) {
+      const bool inside = x >= x0 && x <= x1 && y >= y0 && y <= y1;
+      if (inside || mask[std::size_t(y * kW + x)]) continue;
+      bg_sum += luma(with.Pixel(x, y));
+      ++bg_count;
+    }
+  }
+  ASSERT_GT(bg_count, 0);
+  const double l_dsrv = dsrv_sum / double(dsrv_count);
+  const double l_bg = bg_sum / double(bg_count);
+  const double contrast = std::abs(l_dsrv - l_bg) / (l_dsrv + l_bg);
+  const double coverage = double(dsrv_count) / double(kW * kH);
+  std::printf("DSRV at contact: mean luma %.1f against %.1f: contrast %.3f; covers %.1f %%\n",
+              l_dsrv, l_bg, contrast, 100.0 * coverage);
+  EXPECT_GE(contrast, 0.18);
+  EXPECT_GE(coverage, 0.04);
 }
 
 }  // namespace

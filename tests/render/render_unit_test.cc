@@ -28,20 +28,67 @@ ViewTargets LevelTargets() {
   return t;
 }
 
-TEST(Camera, TopViewLooksStraightDownOnTheDsrv) {
-  const ViewTargets t = LevelTargets();
+TEST(Camera, TopViewLooksStraightDownOnTheDsrvAndItsSeat) {
+  ViewTargets t = LevelTargets();
+  t.seat_W = Eigen::Vector3d(-10, 0, -30);
   const CameraPose c = ComputeCamera(ViewMode::kTop, t, OrbitState{});
   const Eigen::Vector3d look = (c.target_W - c.eye_W).normalized();
   EXPECT_NEAR(look.dot(-t.up_W), 1.0, 1e-12);
-  EXPECT_TRUE(c.target_W.isApprox(t.X_W_dsrv.translation()));
+  // Aimed between the two, on the line joining them.
+  const Eigen::Vector3d dsrv = t.X_W_dsrv.translation();
+  const Eigen::Vector3d along = (t.seat_W - dsrv).normalized();
+  const double s = (c.target_W - dsrv).dot(along);
+  EXPECT_GT(s, 0.0);
+  EXPECT_LT(s, (t.seat_W - dsrv).norm());
+  EXPECT_LT((c.target_W - dsrv - s * along).norm(), 1e-9);
 }
 
-TEST(Camera, SideViewIsLevelAndAbeamOfTheSubmarine) {
+TEST(Camera, SideViewIsAbeamOfTheSubmarineLookingSlightlyDown) {
   const ViewTargets t = LevelTargets();
   const CameraPose c = ComputeCamera(ViewMode::kSide, t, OrbitState{});
   const Eigen::Vector3d look = (c.target_W - c.eye_W).normalized();
   EXPECT_NEAR(look.dot(Eigen::Vector3d::UnitX()), 0.0, 1e-9);  // perpendicular to the hull axis
-  EXPECT_LT(std::abs(look.dot(t.up_W)), 0.1);                  // nearly level
+  EXPECT_LT(look.dot(t.up_W), -0.05);                          // a little down, onto the deck
+  EXPECT_GT(look.dot(t.up_W), -0.25);                          // but still a side view
+}
+
+TEST(Camera, TopAndSideViewsKeepTheDsrvAndSeatInFrameAndTheDsrvLarge) {
+  // Along an approach from 40 m astern and 20 m above the seat down onto it, both ends of the
+  // DSRV and the seat stay in the 16:9 picture; on the seat the DSRV spans over a third of it.
+  ViewTargets t;
+  t.X_W_submarine.translation() = Eigen::Vector3d(0, 0, -35);
+  t.seat_W = Eigen::Vector3d(-10, 0, -29.82);
+  constexpr double kAspect = 16.0 / 9.0;
+  for (const ViewMode view : {ViewMode::kTop, ViewMode::kSide}) {
+    double last_span = 0;
+    for (double f = 1.0; f >= -1e-9; f -= 0.1) {
+      t.X_W_dsrv.translation() = t.seat_W + Eigen::Vector3d(-40 * f, 0, 1.8 + 20 * f);
+      const CameraPose c = ComputeCamera(view, t, OrbitState{});
+      Eigen::Vector2d bow, stern, seat;
+      ASSERT_TRUE(ProjectToNdc(c, kAspect, t.X_W_dsrv * Eigen::Vector3d(7.5, 0, 0), &bow));
+      ASSERT_TRUE(ProjectToNdc(c, kAspect, t.X_W_dsrv * Eigen::Vector3d(-7.5, 0, 0), &stern));
+      ASSERT_TRUE(ProjectToNdc(c, kAspect, t.seat_W, &seat));
+      for (const Eigen::Vector2d& p : {bow, stern, seat}) {
+        EXPECT_LT(p.cwiseAbs().maxCoeff(), 0.98) << ViewModeName(view) << " at f = " << f;
+      }
+      last_span = 0.5 * (bow - stern).norm();  // fraction of the frame's width (NDC spans 2)
+    }
+    EXPECT_GT(last_span, 0.35) << ViewModeName(view);
+  }
+}
+
+TEST(Camera, SkirtCameraLooksDownTheSkirtWithTheBowUp) {
+  ViewTargets t = LevelTargets();
+  t.X_W_dsrv.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const CameraPose c = SkirtCamera(t);
+  const Eigen::Vector3d look = (c.target_W - c.eye_W).normalized();
+  EXPECT_NEAR(look.dot(-t.up_W), 1.0, 1e-12);  // level DSRV: straight down
+  EXPECT_TRUE(c.eye_W.isApprox(t.X_W_dsrv * t.p_skirt_camera_dsrv));
+  // A point ahead of the DSRV (below it) is in the upper half of the picture.
+  Eigen::Vector2d ndc;
+  ASSERT_TRUE(ProjectToNdc(c, 4.0 / 3.0, t.X_W_dsrv * Eigen::Vector3d(1.0, 0, -3.0), &ndc));
+  EXPECT_GT(ndc.y(), 0.1);
+  EXPECT_NEAR(ndc.x(), 0.0, 1e-5);
 }
 
 TEST(Camera, DsrvCameraTurnsWithTheDsrv) {
@@ -201,6 +248,21 @@ TEST(ProgressBar, ShowsFractionAndEstimatesTimeLeft) {
   EXPECT_NE(text.find("100%"), std::string::npos);
   EXPECT_EQ(text.back(), '\n');
   EXPECT_EQ(bar.Line(std::nan(""), 1.0).substr(0, 12), "[          ]");
+}
+
+TEST(ProgressBar, WritesAPlainLineEveryTenPercentIntoALog) {
+  std::ostringstream out;
+  ProgressBar bar(60.0, out, 10, ProgressStyle::kPlainLines);
+  for (int i = 0; i <= 6000; ++i) bar.Update(0.01 * i, 0.001 * i);  // each frame of a long run
+  bar.Finish(7.0);
+  const std::string text = out.str();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\r'), 0);
+  // 0 %, 10 %, ..., 90 % from Update and 100 % from Finish.
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 11);
+  EXPECT_NE(text.find(" 50%"), std::string::npos);
+  EXPECT_EQ(text.find(" 51%"), std::string::npos);
+  EXPECT_LT(text.size(), 11u * 60u);
+  EXPECT_EQ(ProgressStyleFor(nullptr), ProgressStyle::kPlainLines);
 }
 
 Frame Gradient(int width, int height, int phase) {
