@@ -241,23 +241,16 @@ Eigen::Isometry3d ScenarioSubmarinePose(const avalon::Scenario& scenario) {
   return avalon::MeshPoseFromSname(kR_WN * avalon::RotationFromEuler(sub.attitude), kR_WN * p_ned);
 }
 
-// The instructor station's panel: the first remote DSRV's dead-reckoned state.
-void FillPanelFromRemote(const std::vector<avalon::RemoteEntity>& entities, double seabed_depth,
+// The instructor station's panel: what each remote entity's Entity State PDUs carry, its Ghost
+// error and when it was last heard. Nothing else: DIS does not send the propulsor, thrusters or
+// ballast, so the panel does not show them as zeros.
+void FillPanelFromRemote(const avalon::DisListener& listener, double now,
                          avalon::InstrumentPanel* panel) {
-  panel->mating_state = "instructor station: " + std::to_string(entities.size()) + " remote";
-  const auto dsrv = std::find_if(entities.begin(), entities.end(),
-                                 [](const auto& e) { return e.type == avalon::kDsrvEntityType; });
-  if (dsrv == entities.end()) return;
-  constexpr double kRadToDeg = 180.0 / M_PI;
-  panel->depth = dsrv->position_ned.z();
-  panel->altitude = seabed_depth - panel->depth;
-  panel->heading_deg = std::fmod(dsrv->attitude.yaw * kRadToDeg + 360.0, 360.0);
-  if (panel->heading_deg >= 359.95) panel->heading_deg = 0;  // not "360.0" at 0.1 deg
-  panel->pitch_deg = dsrv->attitude.pitch * kRadToDeg;
-  panel->roll_deg = dsrv->attitude.roll * kRadToDeg;
-  panel->speed = dsrv->velocity_ned.norm();
-  panel->depth_history.Push(float(panel->depth));
-  panel->pitch_history.Push(float(panel->pitch_deg));
+  panel->instructor_station = true;
+  panel->remote_entities.clear();
+  for (const avalon::RemoteEntity& e : listener.entities()) {
+    panel->remote_entities.push_back(avalon::MakeRemoteEntityRow(e, listener.FindGhost(e.id), now));
+  }
 }
 
 // The scenario headless: simulate, render at the video frame rate, write the outputs.
@@ -430,7 +423,7 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
     listener.Poll(now);
     most = std::max(most, listener.entities().size());
     scene.PlaceRemote(listener.entities(), kR_WN);
-    FillPanelFromRemote(listener.entities(), scenario.seabed_depth, &panel);
+    FillPanelFromRemote(listener, now, &panel);
     panel.sim_time = now;
     if (writer) {
       Picture{renderer, overlay, scene}.Draw(ui, avalon::OrbitState{}, panel, nullptr, o.width,
@@ -528,7 +521,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
     } else {
       listener->Poll(now);
       scene.PlaceRemote(listener->entities(), kR_WN);
-      FillPanelFromRemote(listener->entities(), seabed_depth, &panel);
+      FillPanelFromRemote(*listener, now, &panel);
       panel.sim_time = now;
       rtf = 1.0;
     }

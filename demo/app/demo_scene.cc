@@ -1,10 +1,39 @@
 #include "demo_scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "render/mesh.h"
 
 namespace avalon {
+
+RemoteEntityRow MakeRemoteEntityRow(const RemoteEntity& entity, const Ghost* ghost, double now) {
+  constexpr double kRadToDeg = 180.0 / M_PI;
+  RemoteEntityRow row;
+  row.marking = std::string(entity.Marking());
+  const EntityType& t = entity.type;
+  char type[48];
+  std::snprintf(type, sizeof type, "%u:%u:%u:%u:%u:%u:%u", unsigned(t.kind), unsigned(t.domain),
+                unsigned(t.country), unsigned(t.category), unsigned(t.subcategory),
+                unsigned(t.specific), unsigned(t.extra));
+  row.entity_type = type;
+  row.north = entity.position_ned.x();
+  row.east = entity.position_ned.y();
+  row.depth = entity.position_ned.z();
+  row.roll_deg = entity.attitude.roll * kRadToDeg;
+  row.pitch_deg = entity.attitude.pitch * kRadToDeg;
+  row.heading_deg = std::fmod(entity.attitude.yaw * kRadToDeg + 360.0, 360.0);
+  if (row.heading_deg >= 359.95) row.heading_deg = 0;  // not "360.0" at 0.1 deg
+  row.speed = entity.velocity_ned.norm();
+  row.dead_reckoning = std::string(ToString(entity.algorithm));
+  row.since_heard = std::max(0.0, now - entity.last_update_time);
+  if (ghost != nullptr && ghost->has_state()) {
+    row.ghost_error = (ghost->Pose(now).location_E - ghost->RawPose(now).location_E).norm();
+  }
+  return row;
+}
+
 DemoScene::DemoScene(const std::string& mesh_dir, double seabed_depth,
                      const Eigen::Isometry3d& X_W_submarine) {
   DockingSceneSettings settings;
@@ -94,8 +123,9 @@ int DemoScene::PlaceRemote(const std::vector<RemoteEntity>& entities, const Eige
       }
     } else if (e.type == kSubmarineEntityType) {
       if (submarines == 0) {
-        scene_.SetPose(ids_.submarine, X);
+        PlaceSubmarine(&scene_, ids_, X);
         scene_.SetVisible(ids_.submarine, true);
+        scene_.SetVisible(ids_.seat_ring, true);
         submarine_pose_ = X;
         ++submarines;
       } else if (submarines <= kRemotePerKind) {

@@ -11,9 +11,15 @@
 
 #include "avalon/dis/listener.h"
 #include "render/docking_scene.h"
+#include "render/instruments.h"
 #include "render/scene.h"
 
 namespace avalon {
+
+/// The instructor station's row for a remote entity heard at station time now [s]: its PDU
+/// fields, how long since its last PDU, and its Ghost error (displayed pose to the pure
+/// dead-reckoned one, i.e. the correction still being blended in; 0 without a ghost).
+RemoteEntityRow MakeRemoteEntityRow(const RemoteEntity& entity, const Ghost* ghost, double now);
 
 class DemoScene {
  public:

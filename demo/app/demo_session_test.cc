@@ -3,7 +3,9 @@
 // thesis describes (thrust up makes it rise, rudder left turns it to port).
 #include "demo_session.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@
 #include "avalon/actuators/thruster.h"
 #include "avalon/scenario/scenario.h"
 #include "avalon/vehicle.h"
+#include "demo_scene.h"
 
 namespace avalon {
 namespace {
@@ -209,6 +212,32 @@ TEST(DemoSession, PanelReadsTheLiveState) {
   // Skirt open to the sea: its pressure is the sea's at the seat, ρ g d plus one atmosphere.
   const double seat_depth = session.runner().water().ned().Depth(session.runner().seat_center_W());
   EXPECT_NEAR(panel.skirt_pressure, 101325.0 + 1025.0 * 9.80665 * seat_depth, 0.01 * 1.5e6);
+}
+
+TEST(InstructorStation, RowShowsTheRemoteEntitysPduFieldsAgeAndGhostError) {
+  RemoteEntity e;
+  e.type = kDsrvEntityType;
+  const char marking[] = "DSRV-1";
+  std::copy(marking, marking + sizeof marking, e.marking.begin());
+  e.algorithm = DeadReckoningAlgorithm::kRvw;
+  e.last_update_time = 10.0;
+  e.position_ned = Vector3(12.0, -3.0, 137.5);
+  e.attitude.yaw = -M_PI / 2;  // heading 270
+  e.attitude.pitch = 0.1;
+  e.velocity_ned = Vector3(0.3, 0.4, 0.0);
+  const RemoteEntityRow row = MakeRemoteEntityRow(e, nullptr, 12.5);
+  EXPECT_EQ(row.marking, "DSRV-1");
+  EXPECT_EQ(row.dead_reckoning, "DRM_RVW");
+  EXPECT_DOUBLE_EQ(row.since_heard, 2.5);
+  EXPECT_DOUBLE_EQ(row.depth, 137.5);
+  EXPECT_NEAR(row.heading_deg, 270.0, 1e-9);
+  EXPECT_NEAR(row.pitch_deg, 0.1 * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(row.speed, 0.5, 1e-12);
+  EXPECT_EQ(row.ghost_error, 0.0);  // no ghost: nothing being blended
+  char type[48];
+  std::snprintf(type, sizeof type, "%u:%u:%u:", unsigned(kDsrvEntityType.kind),
+                unsigned(kDsrvEntityType.domain), unsigned(kDsrvEntityType.country));
+  EXPECT_EQ(row.entity_type.rfind(type, 0), 0u) << row.entity_type;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace avalon {
 
@@ -57,6 +59,29 @@ struct SkirtCameraInset {
   double rim_height = 0;  ///< rim above the seat face [m]
 };
 
+/// A remote entity on the instructor station (--dis-view): what its Entity State PDUs carry, plus
+/// what the station itself knows of its Ghost. Angles in degrees (marine convention).
+struct RemoteEntityRow {
+  std::string marking;      ///< the PDU's marking text
+  std::string entity_type;  ///< kind:domain:country:category:subcategory:specific:extra
+  double north = 0, east = 0, depth = 0;  ///< dead-reckoned position in this station's NED [m]
+  double roll_deg = 0, pitch_deg = 0, heading_deg = 0;
+  double speed = 0;            ///< magnitude of the PDU's linear velocity [m/s]
+  std::string dead_reckoning;  ///< the PDU's algorithm ("DRM_RVW")
+  double since_heard = 0;      ///< since its last PDU arrived [s]
+  double ghost_error = 0;      ///< displayed Ghost to its dead-reckoned track [m] (blending)
+};
+
+/// The instructor station's rows as (label, value) pairs, in order: only the fields an Entity State
+/// PDU carries (marking, entity type, position, attitude, speed, dead-reckoning algorithm) and the
+/// station's own Ghost error and time since last heard.
+std::vector<std::pair<std::string, std::string>> RemoteEntityFields(const RemoteEntityRow& row);
+
+/// What the instructor station cannot know: no Entity State PDU carries these, so the panel says
+/// "unknown" for them instead of showing zeros.
+inline constexpr const char* kNotInEntityStatePdu =
+    "propulsor, rudder, stern plane, thrusters, ballast, trim, mating state, skirt pressure";
+
 /// Everything the instrument panel shows. Angles in degrees are named so (marine convention:
 /// heading 0 north, 90 east; pitch positive bow up; roll positive starboard down).
 struct InstrumentPanel {
@@ -85,8 +110,12 @@ struct InstrumentPanel {
   bool current_on = false;
   std::string view_name = "top";
   SkirtCameraInset skirt_camera;  ///< the landing CCTV inset, when shown
-  StripChart depth_history;       ///< [m]
-  StripChart pitch_history;       ///< [deg]
+  /// Instructor station (--dis-view): show these remote entities instead of the DSRV's own
+  /// instruments, which DIS does not carry.
+  bool instructor_station = false;
+  std::vector<RemoteEntityRow> remote_entities;
+  StripChart depth_history;  ///< [m]
+  StripChart pitch_history;  ///< [deg]
 };
 
 }  // namespace avalon

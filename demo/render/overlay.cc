@@ -129,6 +129,41 @@ void DrawInstruments(const InstrumentPanel& p, float scale, float top) {
   ImGui::End();
 }
 
+// The instructor station: each remote entity's Entity State fields, nothing DIS did not send.
+void DrawInstructorStation(const InstrumentPanel& p, float scale, float top) {
+  ImGui::SetNextWindowPos(ImVec2(10 * scale, top + 10 * scale), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                 ImGuiWindowFlags_NoMove;
+  if (ImGui::Begin("Instructor station", nullptr, flags)) {
+    ImGui::TextColored(ImVec4(0.6f, 0.9f, 1.0f, 1), "INSTRUCTOR STATION");
+    ImGui::SameLine();
+    ImGui::TextColored(kOff, "t %.1f s   %zu remote", p.sim_time, p.remote_entities.size());
+    for (std::size_t i = 0; i < p.remote_entities.size(); ++i) {
+      ImGui::Separator();
+      ImGui::PushID(int(i));
+      if (ImGui::BeginTable("entity", 2, ImGuiTableFlags_SizingFixedFit)) {
+        for (const auto& [label, value] : RemoteEntityFields(p.remote_entities[i])) {
+          ImGui::TableNextColumn();
+          ImGui::TextColored(kOff, "%s", label.c_str());
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(value.c_str());
+        }
+        ImGui::EndTable();
+      }
+      ImGui::PopID();
+    }
+    ImGui::Separator();
+    ImGui::TextColored(kOff, "Unknown (not in an Entity State PDU):");
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
+    ImGui::TextColored(kOff, "%s", kNotInEntityStatePdu);
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::End();
+}
+
 void DrawHelp(float scale) {
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10 * scale, 10 * scale), ImGuiCond_Always,
@@ -300,7 +335,12 @@ void Overlay::DrawContents(const InstrumentPanel& panel, const OverlayOptions& o
   if (options.menu_bar) DrawMenus(panel, commands);
   if (panel.skirt_camera.shown) DrawSkirtCameraMarks(panel.skirt_camera, scale);
   if (options.instruments) {
-    DrawInstruments(panel, scale, options.menu_bar ? ImGui::GetFrameHeight() : 0.0f);
+    const float top = options.menu_bar ? ImGui::GetFrameHeight() : 0.0f;
+    if (panel.instructor_station) {
+      DrawInstructorStation(panel, scale, top);
+    } else {
+      DrawInstruments(panel, scale, top);
+    }
   }
   if (options.help) DrawHelp(scale);
 }

@@ -234,6 +234,41 @@ TEST(StripChart, KeepsTheNewestSamplesInOrder) {
   EXPECT_EQ(chart.size(), 0u);
 }
 
+TEST(InstructorStation, ListsOnlyWhatAnEntityStatePduCarries) {
+  // IEEE 1278.1 Entity State: marking, entity type, location, orientation, linear velocity and
+  // the dead-reckoning algorithm; plus the station's own Ghost error and time since last heard.
+  RemoteEntityRow row;
+  row.marking = "DSRV-1";
+  row.entity_type = "1:4:225:6:1:0:0";
+  row.depth = 137.9;
+  row.heading_deg = 90.0;
+  row.speed = 0.42;
+  row.dead_reckoning = "DRM_RVW";
+  row.since_heard = 0.7;
+  row.ghost_error = 0.05;
+  std::vector<std::string> labels;
+  std::string values;
+  for (const auto& [label, value] : RemoteEntityFields(row)) {
+    labels.push_back(label);
+    values += value + "|";
+  }
+  EXPECT_EQ(labels,
+            (std::vector<std::string>{"Marking", "Entity type", "Position", "Attitude", "Speed",
+                                      "Dead reckoning", "Last heard", "Ghost error"}));
+  for (const char* shown : {"DSRV-1", "1:4:225:6:1:0:0", "depth 137.9 m", "heading 90.0 deg",
+                            "0.42 m/s", "DRM_RVW", "0.7 s ago", "0.05 m"}) {
+    EXPECT_NE(values.find(shown), std::string::npos) << shown << " in " << values;
+  }
+  // What a PDU does not carry is named as unknown, never shown as a value.
+  for (const char* absent : {"Propulsor", "Thruster", "Ballast", "Skirt", "Mating", "rpm"}) {
+    for (const std::string& label : labels) EXPECT_EQ(label.find(absent), std::string::npos);
+  }
+  const std::string unknown = kNotInEntityStatePdu;
+  for (const char* named : {"propulsor", "thrusters", "ballast", "skirt pressure"}) {
+    EXPECT_NE(unknown.find(named), std::string::npos) << named;
+  }
+}
+
 TEST(ProgressBar, ShowsFractionAndEstimatesTimeLeft) {
   std::ostringstream out;
   ProgressBar bar(60.0, out, 10);
