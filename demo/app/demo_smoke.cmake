@@ -1,7 +1,7 @@
 # Smoke test of avalon-demo, run by ctest as
 #   cmake -DDEMO=<exe> -DOUT=<dir> -DMODE=headless|window|badinput -P demo_smoke.cmake
 # headless/window: runs a 3 s piece of the aligned docking scenario and checks what it wrote: the
-# frames (headless), the telemetry CSV and the summary, which must say that the scenario was the
+# frames and plots (headless), the telemetry CSV and the summary, which must say that the scenario was the
 # aligned approach, that 3 s were simulated, that the DSRV is still free (it starts well astern of
 # and above the seat) and so the scenario failed (its criterion is SEALED within 140 s), with exit
 # status 1. badinput: a NaN flag and a malformed scenario file are refused with exit status 2.
@@ -34,7 +34,7 @@ endif()
 set(common --duration 3 --width 160 --height 96 --output-dir "${OUT}" --quiet)
 if(MODE STREQUAL "headless")
   set(command "${DEMO}" --headless ${common} --fps 10 --time-lapse 1 --frames-dir "${OUT}/frames"
-      --snapshot 1.5)
+      --snapshot 1.5 --plots)
 elseif(MODE STREQUAL "window")
   find_program(XVFB_RUN xvfb-run)
   if(NOT XVFB_RUN)
@@ -97,6 +97,14 @@ if(MODE STREQUAL "headless")
     message(FATAL_ERROR "more frames than 3 s at 10 fps")
   endif()
   require_file("${OUT}/snapshot_0001.5s.png")
+  # --plots: the three panels' PNGs (their contents are checked by demo/plots/plot_run_test.py).
+  foreach(plot motion actuators mating)
+    require_file("${OUT}/plots/${plot}.png")
+    file(SIZE "${OUT}/plots/${plot}.png" plot_size)
+    if(plot_size LESS 10000)
+      message(FATAL_ERROR "plots/${plot}.png is only ${plot_size} bytes")
+    endif()
+  endforeach()
   file(SIZE "${OUT}/frames/frame_00030.png" png_size)
   if(png_size LESS 1000)
     message(FATAL_ERROR "frame_00030.png is only ${png_size} bytes")
