@@ -4,6 +4,8 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace avalon {
 
@@ -36,6 +38,50 @@ struct ThrusterState {
   float command = 0;      ///< in [-1, 1]: the commanded fraction of full thrust, signed
 };
 
+/// The skirt camera's picture-in-picture (the DSRV's landing CCTV), when shown: where it sits in
+/// the frame and the marks the overlay draws over it. Pixels, origin at the frame's top-left, y
+/// down. Filled by ComputeSkirtInset (skirt_camera.h).
+struct SkirtCameraInset {
+  bool shown = false;
+  float x = 0, y = 0, width = 0, height = 0;  ///< the inset's top-left corner and size [px]
+  /// The hatch seat as the camera sees it (a ring at the seat's centre, of the hatch opening's
+  /// radius), if in front of the camera.
+  bool seat_visible = false;
+  float seat_x = 0, seat_y = 0;  ///< [px] in the frame
+  float seat_radius = 0;         ///< [px]
+  /// Where the seat's normal points (a small ring): on the crosshair when skirt and seat are
+  /// square to each other, off it in the direction and by the size of the tilt.
+  bool tilt_visible = false;
+  float tilt_x = 0, tilt_y = 0;  ///< [px] in the frame
+  float rim_radius = 0;   ///< the skirt rim's opening as it will land, around the crosshair [px]
+  double offset = 0;      ///< rim centre to seat centre in the seat plane [m]
+  double tilt_deg = 0;    ///< skirt axis to seat normal [deg]
+  double rim_height = 0;  ///< rim above the seat face [m]
+};
+
+/// A remote entity on the instructor station (--dis-view): what its Entity State PDUs carry, plus
+/// what the station itself knows of its Ghost. Angles in degrees (marine convention).
+struct RemoteEntityRow {
+  std::string marking;      ///< the PDU's marking text
+  std::string entity_type;  ///< kind:domain:country:category:subcategory:specific:extra
+  double north = 0, east = 0, depth = 0;  ///< dead-reckoned position in this station's NED [m]
+  double roll_deg = 0, pitch_deg = 0, heading_deg = 0;
+  double speed = 0;            ///< magnitude of the PDU's linear velocity [m/s]
+  std::string dead_reckoning;  ///< the PDU's algorithm ("DRM_RVW")
+  double since_heard = 0;      ///< since its last PDU arrived [s]
+  double ghost_error = 0;      ///< displayed Ghost to its dead-reckoned track [m] (blending)
+};
+
+/// The instructor station's rows as (label, value) pairs, in order: only the fields an Entity State
+/// PDU carries (marking, entity type, position, attitude, speed, dead-reckoning algorithm) and the
+/// station's own Ghost error and time since last heard.
+std::vector<std::pair<std::string, std::string>> RemoteEntityFields(const RemoteEntityRow& row);
+
+/// What the instructor station cannot know: no Entity State PDU carries these, so the panel says
+/// "unknown" for them instead of showing zeros.
+inline constexpr const char* kNotInEntityStatePdu =
+    "propulsor, rudder, stern plane, thrusters, ballast, trim, mating state, skirt pressure";
+
 /// Everything the instrument panel shows. Angles in degrees are named so (marine convention:
 /// heading 0 north, 90 east; pitch positive bow up; roll positive starboard down).
 struct InstrumentPanel {
@@ -63,6 +109,11 @@ struct InstrumentPanel {
   bool autopilot = false;
   bool current_on = false;
   std::string view_name = "top";
+  SkirtCameraInset skirt_camera;  ///< the landing CCTV inset, when shown
+  /// Instructor station (--dis-view): show these remote entities instead of the DSRV's own
+  /// instruments, which DIS does not carry.
+  bool instructor_station = false;
+  std::vector<RemoteEntityRow> remote_entities;
   StripChart depth_history;  ///< [m]
   StripChart pitch_history;  ///< [deg]
 };
