@@ -2,3 +2,5 @@
 # assets/scenarios. The benchmark runs the full docking scenario without rendering.
 avalon_add_test(avalon_scenario_tests SOURCES scenario_test.cc)
 avalon_add_benchmark(avalon_scenario_benchmark ${PROJECT_SOURCE_DIR}/tests/benchmarks/scenario_benchmark.cc)
+avalon_add_benchmark(avalon_mesh_world_benchmark
+  ${PROJECT_SOURCE_DIR}/tests/benchmarks/mesh_world_benchmark.cc)

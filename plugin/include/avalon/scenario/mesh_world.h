@@ -1,0 +1,82 @@
+// The docking world's collision shapes made from the OFF meshes (issue 12): the DSRV's hull,
+// skirt and shroud, and the submarine's hull, sail, planes, rudders and hatch seats.
+//
+// Design (measured in tests/benchmarks/mesh_world_benchmark.cc, figures in docs/docking.md):
+// contact is only possible at the skirt rim, the seats and the outer surfaces, so the DSRV is a
+// compound of few convex pieces, not HACD's ~120: the convex hull of the hull shell (its thruster
+// tunnels filled: nothing enters them), the skirt ring cut into `skirt_sectors` convex sectors
+// (its rim face and outer wall exact, the opening kept open), and the convex hull of the shroud.
+// The submarine's shells are each convex (hull, sail, planes, rudders; a seat's hull closes only
+// the hatch opening, inside the rim's reach), so its exact shape is a compound of their convex
+// hulls, far cheaper against the DSRV than its BVH triangle mesh (which `submarine_bvh` selects
+// for comparison). Hull points are shrunk by the collision margin (btConvexHullComputer) and the
+// margin added back, so each piece's surface is the mesh's to within the rounding of its edges.
+//
+// Frames: the DSRV shape is in its Bullet body frame B (origin at the centre of mass); the
+// submarine's in its SNAME frame S (x forward, y starboard, z down; origin O), the body frame of
+// the static or kinematic submarine. Meshes are given in S from O.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <LinearMath/btScalar.h>
+
+#include "avalon/geometry/triangle_mesh.h"
+#include "avalon/types.h"
+
+class btCollisionShape;
+class btCompoundShape;
+class btConvexShape;
+class btStridingMeshInterface;
+
+namespace avalon {
+
+struct MeshWorldSettings {
+  int skirt_sectors = 8;       ///< convex pieces of the skirt ring, >= 3
+  double margin = 0.01;        ///< Bullet collision margin of each piece [m]
+  bool polyhedral = false;     ///< Bullet's polyhedral contact clipping (slower; not needed)
+  bool submarine_bvh = false;  ///< the submarine as its exact BVH triangle mesh instead
+};
+
+/// What the DSRV's skirt looks like in S: the rim face for classifying contact points.
+struct RimGeometry {
+  Vector3 center_S = Vector3::Zero();  ///< centre of the rim face [m], S from O
+  Vector3 axis_S = Vector3::UnitZ();   ///< unit, out of the skirt, S
+  double inner_radius = 0;             ///< [m]
+  double outer_radius = 0;             ///< [m]
+};
+
+struct DockingShapes {
+  DockingShapes();
+  ~DockingShapes();
+  DockingShapes(DockingShapes&&) noexcept;
+  DockingShapes& operator=(DockingShapes&&) noexcept;
+
+  std::unique_ptr<btCompoundShape> dsrv;  ///< B frame
+  int dsrv_hull_child = 0;                ///< the hull piece, for the clearance
+  int dsrv_skirt_first = 0, dsrv_skirt_count = 0;
+  RimGeometry rim;                              ///< measured from the skirt shell
+  std::unique_ptr<btCollisionShape> submarine;  ///< S frame (compound, or BVH)
+  /// Convex pieces of the submarine other than its seats (S frame, identity placement): the
+  /// hull–hull clearance is measured against these.
+  std::vector<btConvexShape*> submarine_clearance;
+  int submarine_pieces = 0;  ///< convex children (0 for the BVH)
+  std::vector<std::unique_ptr<btCollisionShape>> owned;
+  std::vector<btScalar> bvh_vertices;
+  std::vector<int> bvh_indices;
+  std::unique_ptr<btStridingMeshInterface> bvh_interface;
+};
+
+/// Builds both shapes. `dsrv_S` is the DSRV mesh in S from O (the vehicle's reference point),
+/// `R_BS` and `cg_S` the vehicle's body axes and centre of gravity; `rim_center_S` and
+/// `rim_axis_S` name where the skirt is (features.toml); `submarine_S` is the submarine mesh in
+/// its S from O, `seat_centers_S` its seat faces' centres (each seat shell is the shell nearest
+/// one of them). Throws std::invalid_argument when a mesh lacks the parts named.
+DockingShapes BuildDockingShapes(const TriangleMesh& dsrv_S, const Matrix3& R_BS,
+                                 const Vector3& cg_S, const Vector3& rim_center_S,
+                                 const Vector3& rim_axis_S, const TriangleMesh& submarine_S,
+                                 const std::vector<Vector3>& seat_centers_S,
+                                 const MeshWorldSettings& settings = {});
+
+}  // namespace avalon
