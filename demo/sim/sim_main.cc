@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   std::string summary_path;
   double duration = 0;
   bool quiet = false;
+  std::string collision;
   app.add_option("scenario", scenario_path, "scenario file (.toml)")->required();
   app.add_option("-t,--telemetry", telemetry_path,
                  "write telemetry CSV here (one row per telemetry_interval of the scenario)");
@@ -35,11 +36,23 @@ int main(int argc, char** argv) {
                  "simulate this long [s] instead of the scenario's duration")
       ->check(CLI::PositiveNumber);
   app.add_flag("-q,--quiet", quiet, "do not print the summary");
+  app.add_option("-c,--collision", collision,
+                 "collide as the meshes or as primitives, overriding the scenario's `collision`")
+      ->check(CLI::IsMember({"meshes", "primitives"}));
   CLI11_PARSE(app, argc, argv);
 
   try {
     avalon::Scenario scenario = avalon::LoadScenario(scenario_path);
     if (duration > 0) scenario.duration = duration;
+    if (collision == "primitives") scenario.collision = avalon::CollisionModel::kPrimitives;
+    if (collision == "meshes") {
+      if (scenario.submarine.mesh.empty() || scenario.dsrv.mesh.empty()) {
+        std::cerr << "avalon-sim: " << scenario_path
+                  << ": --collision meshes needs [submarine] mesh and [dsrv] mesh\n";
+        return 2;
+      }
+      scenario.collision = avalon::CollisionModel::kMeshes;
+    }
     avalon::ScenarioRunner runner(std::move(scenario));
     std::ofstream telemetry;
     if (!telemetry_path.empty()) {

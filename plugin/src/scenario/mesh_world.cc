@@ -130,6 +130,7 @@ DockingShapes BuildDockingShapes(const TriangleMesh& dsrv_S, const Matrix3& R_BS
 
   // Submarine: every shell convex; seats are the shells nearest the seat centres.
   const std::vector<TriangleMesh> sub_shells = SplitShells(submarine_S);
+  out.submarine_hull_points = sub_shells.at(LargestShell(sub_shells)).vertices;
   std::vector<bool> is_seat(sub_shells.size(), false);
   for (const Vector3& c : seat_centers_S) {
     const int s = NearestShell(sub_shells, c, -1);

@@ -16,6 +16,8 @@
 #include "avalon/actuators/thruster.h"
 #include "avalon/actuators/trim.h"
 #include "avalon/error.h"
+#include "avalon/geometry/triangle_mesh.h"
+#include "avalon/scenario/mesh_world.h"
 #include "avalon/vehicle.h"
 #include "avalon/water.h"
 
@@ -25,6 +27,18 @@ namespace {
 constexpr double kGravity = 9.80665;       // standard gravity [m/s^2]
 constexpr double kContactDistance = 0.01;  // a manifold point closer than this is a contact [m]
 constexpr double kRadToDeg = 180.0 / M_PI;
+// A mesh contact point within this of the rim face or a seat face (along its axis) lies on it:
+// the collision margin and the solver's slop, with room [m].
+constexpr double kFaceTolerance = 0.03;
+
+// A mesh in the SNAME frame S (FRD) of its body, from the file's axes.
+TriangleMesh LoadMeshS(const std::filesystem::path& path, const std::string& axes) {
+  MeshImport import;
+  import.path = path;
+  import.axes = axes;
+  import.body_axes = "FRD";
+  return LoadMesh(import).mesh;
+}
 
 btTransform ToTransform(const Matrix3& R, const Vector3& p) {
   return btTransform(ToBullet(R), ToBullet(p));
@@ -63,6 +77,12 @@ struct ScenarioRunner::Impl {
   btConvexShape* sub_hull = nullptr;
   btConvexShape* sub_sail = nullptr;
   btVoronoiSimplexSolver simplex;
+
+  // The mesh world (collision = "meshes"): shapes, the rim face, and one GJK detector per
+  // submarine piece kept from substep to substep (its cached axis makes the next query short).
+  bool meshes = false;
+  DockingShapes mesh_shapes;
+  std::vector<std::unique_ptr<btGjkPairDetector>> gjk;
 
   std::vector<Channel> channels;
   std::vector<TrimSystem*> trims;
@@ -110,9 +130,23 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
   m.seabed_body->setFriction(btScalar(sc.seabed_friction));
   world_->addRigidBody(m.seabed_body.get());
 
-  // Submarine: capsule hull, sail box and seat discs, in its SNAME frame (the body frame).
+  // Vehicle first: the DSRV mesh is placed in its body frame.
+  Vehicle vehicle = LoadVehicle(sc.dsrv.vehicle_file, sc.dsrv.configuration);
   const SubmarineSpec& ss = sc.submarine;
   const double radius = 0.5 * ss.diameter;
+  m.meshes = sc.collision == CollisionModel::kMeshes;
+  TriangleMesh sub_mesh_S;
+  if (m.meshes) {
+    // The meshes (mesh_world.h): DSRV hull, skirt sectors and shroud; the submarine's shells.
+    sub_mesh_S = LoadMeshS(ss.mesh, ss.mesh_axes);
+    std::vector<Vector3> seats;
+    for (const SeatSpec& seat : ss.seats) seats.push_back(seat.position);
+    m.mesh_shapes = BuildDockingShapes(LoadMeshS(sc.dsrv.mesh, sc.dsrv.mesh_axes),
+                                       vehicle.model.R_BS, vehicle.model.mass.center_of_gravity,
+                                       sc.dsrv.rim_center, sc.dsrv.rim_axis, sub_mesh_S, seats);
+  }
+  // Submarine (primitives): capsule hull, sail box and seat discs, in its SNAME frame (the body
+  // frame).
   m.sub_shape = std::make_unique<btCompoundShape>(false);
   auto hull = std::make_unique<btCapsuleShapeX>(btScalar(radius), btScalar(ss.length - 2 * radius));
   m.sub_hull = hull.get();
@@ -142,13 +176,22 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
     const Vector3 axis_ned = R_NS.col(0);
     const double half = 0.5 * ss.length - radius;
     motion.position_ned.z() = sc.seabed_depth - radius - half * std::abs(axis_ned.z());
+    if (m.meshes) {
+      // The hull's lowest point on the bed (mesh_world.h: appendages below it are dug in).
+      double lowest = -1e300;
+      for (const Vector3& v : m.mesh_shapes.submarine_hull_points)
+        lowest = std::max(lowest, (R_NS * v).z());
+      motion.position_ned.z() = sc.seabed_depth - lowest;
+    }
     motion.speed = 0;
     motion.yaw_rate = 0;
   }
   sub_model_ = std::make_unique<SubmarineModel>(ss.model, motion);
   const Matrix3 R_WS_sub = R_WN * sub_model_->R_NS();
   const Vector3 p_W_sub = ned.PositionWorld(motion.position_ned);
-  btRigidBody::btRigidBodyConstructionInfo sub_info(0, nullptr, m.sub_shape.get());
+  btRigidBody::btRigidBodyConstructionInfo sub_info(
+      0, nullptr,
+      m.meshes ? m.mesh_shapes.submarine.get() : static_cast<btCollisionShape*>(m.sub_shape.get()));
   sub_info.m_startWorldTransform = ToTransform(R_WS_sub, p_W_sub);
   sub_info.m_friction = btScalar(0.8);
   m.sub_body = std::make_unique<btRigidBody>(sub_info);
@@ -160,8 +203,8 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
   sub_body_ = m.sub_body.get();
   world_->addRigidBody(sub_body_);
 
-  // DSRV: the vehicle file's model and actuators on a compound of a capsule and the rim spheres.
-  Vehicle vehicle = LoadVehicle(sc.dsrv.vehicle_file, sc.dsrv.configuration);
+  // DSRV: the vehicle file's model and actuators on its mesh's pieces, or (primitives) on a
+  // compound of a capsule and the rim spheres.
   const DsrvSpec& ds = sc.dsrv;
   m.R_BS = vehicle.model.R_BS;
   m.p_BoO_B = vehicle.model.p_BoO_B();
@@ -196,9 +239,10 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
   const Vector3 p_WB = p_WO - R_WB * m.p_BoO_B;
   m.dsrv_motion = std::make_unique<btDefaultMotionState>(ToTransform(R_WB, p_WB));
   btVector3 inertia(1, 1, 1);
-  m.dsrv_shape->calculateLocalInertia(btScalar(vehicle.model.mass.mass), inertia);
-  btRigidBody::btRigidBodyConstructionInfo dsrv_info(
-      btScalar(vehicle.model.mass.mass), m.dsrv_motion.get(), m.dsrv_shape.get(), inertia);
+  btCompoundShape* dsrv_shape = m.meshes ? m.mesh_shapes.dsrv.get() : m.dsrv_shape.get();
+  dsrv_shape->calculateLocalInertia(btScalar(vehicle.model.mass.mass), inertia);
+  btRigidBody::btRigidBodyConstructionInfo dsrv_info(btScalar(vehicle.model.mass.mass),
+                                                     m.dsrv_motion.get(), dsrv_shape, inertia);
   dsrv_info.m_friction = btScalar(ds.friction);
   m.dsrv_body = std::make_unique<btRigidBody>(dsrv_info);
   dsrv_body_ = m.dsrv_body.get();
@@ -265,6 +309,23 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
                      [&](const TrimSystem* t) { return t->name() == e.name; })) {
       throw ConfigError(sc.source, e.line, "timeline.name",
                         "the DSRV has no trim system '" + e.name + "'");
+    }
+  }
+  // Until a landing goal names one, the target seat is the one nearest the rim at the start.
+  {
+    const BodyPose sub = submarine_pose();
+    const Vector3 rim_W = p_WO + R_WS * ds.rim_center;
+    double best = 1e300;
+    for (size_t i = 0; i < ss.seats.size(); ++i) {
+      const double d = (sub.p_W + sub.R_WB * ss.seats[i].position - rim_W).norm();
+      if (d < best) best = d, target_seat_ = int(i);
+    }
+  }
+  if (m.meshes) {
+    btConvexShape* hull = static_cast<btConvexShape*>(
+        m.mesh_shapes.dsrv->getChildShape(m.mesh_shapes.dsrv_hull_child));
+    for (btConvexShape* piece : m.mesh_shapes.submarine_clearance) {
+      m.gjk.push_back(std::make_unique<btGjkPairDetector>(hull, piece, &m.simplex, nullptr));
     }
   }
   dsrv_->action().RefreshState();
@@ -493,6 +554,36 @@ void ScenarioRunner::ReadContacts() {
       if (pt.getDistance() > kContactDistance) continue;
       impulse += double(pt.getAppliedImpulse());
       if (!with_sub) continue;
+      if (m.meshes) {
+        // Where the points lie: on the rim face (DSRV S) and on a seat face (submarine S).
+        const Vector3 p_dsrv = ToEigen(dsrv0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+        const Vector3 p_sub = ToEigen(dsrv0 ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
+        const Vector3 p_B = ToEigen(dsrv_body_->getWorldTransform().invXform(ToBullet(p_dsrv)));
+        const Vector3 p_S = m.R_BS.transpose() * (p_B - m.p_BoO_B);
+        const RimGeometry& rim = m.mesh_shapes.rim;
+        const Vector3 d = p_S - rim.center_S;
+        const double axial = d.dot(rim.axis_S);
+        const bool on_rim = std::abs(axial) <= kFaceTolerance &&
+                            (d - axial * rim.axis_S).norm() <= rim.outer_radius + kFaceTolerance;
+        const Vector3 q_S = ToEigen(sub_body_->getWorldTransform().invXform(ToBullet(p_sub)));
+        int seat_hit = -1;
+        const std::vector<SeatSpec>& seats = scenario_.submarine.seats;
+        for (int k = 0; k < int(seats.size()); ++k) {
+          const Vector3 e = q_S - seats[k].position;
+          if (std::abs(e.z()) <= kFaceTolerance &&
+              e.head<2>().norm() <= seats[k].radius + kFaceTolerance) {
+            seat_hit = k;
+          }
+        }
+        if (on_rim && seat_hit == target_seat_) {
+          ++m.rim_contacts;
+          m.rim_impulse += double(pt.getAppliedImpulse());
+        } else if (!on_rim && seat_hit < 0) {
+          hull_contact_ = true;
+          m.hull_distance = std::min(m.hull_distance, double(pt.getDistance()));
+        }
+        continue;
+      }
       const int dsrv_child = dsrv0 ? pt.m_index0 : pt.m_index1;
       const int sub_child = dsrv0 ? pt.m_index1 : pt.m_index0;
       const bool rim = dsrv_child >= m.rim_first && dsrv_child < m.rim_first + m.rim_count;
@@ -511,6 +602,20 @@ void ScenarioRunner::ReadContacts() {
 
 double ScenarioRunner::GjkClearance() {
   Impl& m = *impl_;
+  if (m.meshes) {
+    // GJK between the DSRV's hull piece and every submarine piece but the seats.
+    btGjkPairDetector::ClosestPointInput input;
+    input.m_transformA = dsrv_body_->getWorldTransform();
+    input.m_transformB = sub_body_->getWorldTransform();
+    double clearance = 1e300;
+    for (const std::unique_ptr<btGjkPairDetector>& gjk : m.gjk) {
+      btPointCollector result;
+      gjk->getClosestPoints(input, result, nullptr);
+      if (result.m_hasResult)
+        clearance = std::min(clearance, std::max(0.0, double(result.m_distance)));
+    }
+    return clearance;
+  }
   // Hull clearance: GJK between the DSRV's hull capsule and the submarine's hull and sail while
   // apart; once they touch, the deepest contact point (negative: penetration).
   const btTransform X_dsrv =

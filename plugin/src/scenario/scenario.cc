@@ -42,7 +42,40 @@ MatingPhase Phase(const ConfigTable& t, std::string_view key) {
   return *phase;
 }
 
-void ReadSubmarine(const ConfigTable& t, SubmarineSpec* sub) {
+std::filesystem::path Relative(const ConfigTable& t, std::string_view key,
+                               const std::filesystem::path& directory) {
+  const std::filesystem::path file = t.GetString(key);
+  return file.is_absolute() || directory.empty() ? file : directory / file;
+}
+
+// The hatch seats of a features file (assets/meshes/features.toml, FLU) in S (FRD).
+std::vector<SeatSpec> SeatsFromFeatures(const std::filesystem::path& path) {
+  const ConfigDocument doc = ConfigDocument::FromFile(path);
+  const ConfigTable root(doc.root(), doc, "");
+  const ConfigTable sub = root.GetTable("submarine");
+  std::vector<SeatSpec> seats;
+  if (sub.Has("hatch_seats")) {
+    for (const ConfigTable& s : sub.GetTableArray("hatch_seats")) {
+      SeatSpec seat;
+      seat.name = s.GetString("name");
+      const Vector3 c = s.GetVector3("centre");
+      seat.position = Vector3(c.x(), -c.y(), -c.z());
+      seat.radius = s.GetPositive("outer_radius", seat.radius);
+      seats.push_back(seat);
+    }
+  }
+  if (seats.empty()) sub.Fail("hatch_seats", "the submarine mesh has no hatch seats");
+  return seats;
+}
+
+void ReadSubmarine(const ConfigTable& t, const std::filesystem::path& directory,
+                   SubmarineSpec* sub) {
+  if (t.Has("mesh")) {
+    sub->mesh = Relative(t, "mesh", directory);
+    sub->features = t.Has("features") ? Relative(t, "features", directory)
+                                      : sub->mesh.parent_path() / "features.toml";
+  }
+  sub->mesh_axes = t.GetString("mesh_axes", sub->mesh_axes);
   sub->mode = t.GetString("mode", sub->mode);
   if (sub->mode != "resting" && sub->mode != "moving") {
     t.Fail("mode", "must be \"resting\" or \"moving\"");
@@ -81,6 +114,7 @@ void ReadSubmarine(const ConfigTable& t, SubmarineSpec* sub) {
     if (sub->seats.empty()) t.Fail("seat", "needs at least one seat");
   } else {
     t.MarkUsed("seat");
+    if (!sub->mesh.empty()) sub->seats = SeatsFromFeatures(sub->features);
   }
   t.CheckNoUnknownKeys();
 }
@@ -88,6 +122,8 @@ void ReadSubmarine(const ConfigTable& t, SubmarineSpec* sub) {
 void ReadDsrv(const ConfigTable& t, const std::filesystem::path& directory, DsrvSpec* d) {
   std::filesystem::path file = t.GetString("vehicle");
   d->vehicle_file = file.is_absolute() || directory.empty() ? file : directory / file;
+  if (t.Has("mesh")) d->mesh = Relative(t, "mesh", directory);
+  d->mesh_axes = t.GetString("mesh_axes", d->mesh_axes);
   d->configuration = t.GetString("configuration", d->configuration);
   d->position_ned = t.GetVector3("position_ned", d->position_ned);
   d->attitude = Attitude(t, "attitude_deg", d->attitude);
@@ -292,8 +328,25 @@ Scenario Read(const ConfigDocument& doc, const std::filesystem::path& directory)
     }
     t->CheckNoUnknownKeys();
   }
-  if (std::optional<ConfigTable> t = root.FindTable("submarine")) ReadSubmarine(*t, &s.submarine);
+  if (std::optional<ConfigTable> t = root.FindTable("submarine")) {
+    ReadSubmarine(*t, directory, &s.submarine);
+  }
   ReadDsrv(root.GetTable("dsrv"), directory, &s.dsrv);
+  const bool meshes = !s.submarine.mesh.empty() && !s.dsrv.mesh.empty();
+  s.collision = meshes ? CollisionModel::kMeshes : CollisionModel::kPrimitives;
+  if (root.Has("collision")) {
+    const std::string c = root.GetString("collision");
+    if (c == "meshes") {
+      if (!meshes) {
+        root.Fail("collision", "\"meshes\" needs [submarine] mesh and [dsrv] mesh");
+      }
+      s.collision = CollisionModel::kMeshes;
+    } else if (c == "primitives") {
+      s.collision = CollisionModel::kPrimitives;
+    } else {
+      root.Fail("collision", "must be \"meshes\" or \"primitives\"");
+    }
+  }
   if (std::optional<ConfigTable> t = root.FindTable("mating")) ReadMating(*t, &s.mating);
   if (std::optional<ConfigTable> t = root.FindTable("autopilot")) ReadAutopilot(*t, &s.autopilot);
   for (const SeatSpec& seat : s.submarine.seats) {

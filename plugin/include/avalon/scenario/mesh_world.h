@@ -61,6 +61,9 @@ struct DockingShapes {
   /// Convex pieces of the submarine other than its seats (S frame, identity placement): the
   /// hull–hull clearance is measured against these.
   std::vector<btConvexShape*> submarine_clearance;
+  /// The vertices of the submarine's hull shell (its largest), S: the resting boat's keel is
+  /// its lowest point; planes and rudders below it are taken as dug into the bed.
+  std::vector<Vector3> submarine_hull_points;
   int submarine_pieces = 0;  ///< convex children (0 for the BVH)
   std::vector<std::unique_ptr<btCollisionShape>> owned;
   std::vector<btScalar> bvh_vertices;

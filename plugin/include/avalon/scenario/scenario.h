@@ -35,6 +35,13 @@ struct SeatSpec {
 struct SubmarineSpec {
   /// "resting": a static body on the seabed; "moving": a kinematic body under SubmarineModel.
   std::string mode = "resting";
+  /// The collision mesh (`mesh`, relative to the scenario file; empty: none) and where its axes
+  /// point (`mesh_axes`, letters as in MeshImport::axes; Avalon's meshes are "FLU" with the
+  /// origin at O). With a mesh and no [[submarine.seat]], the seats are the mesh's
+  /// [[submarine.hatch_seats]] from `features` (default: features.toml beside the mesh).
+  std::filesystem::path mesh;
+  std::string mesh_axes = "FLU";
+  std::filesystem::path features;
   double length = 110.3;    ///< hull [m] (688 class, vehicle-data.md §3.3)
   double diameter = 10.06;  ///< hull [m] (688 class beam)
   /// Sail box, length/breadth/height [m], and its centre from O [m], S (tools/make_assets).
@@ -52,6 +59,8 @@ struct SubmarineSpec {
 /// spheres) and its skirt, in S from O.
 struct DsrvSpec {
   std::filesystem::path vehicle_file;         ///< the vehicle (model and actuators)
+  std::filesystem::path mesh;                 ///< collision mesh (`mesh`; empty: none)
+  std::string mesh_axes = "FLU";              ///< its axes, as SubmarineSpec::mesh_axes
   std::string configuration;                  ///< vehicle configuration, "" = the file's default
   Vector3 position_ned = Vector3(0, 0, 100);  ///< O at start [m]
   EulerAngles attitude;                       ///< at start [rad]
@@ -114,12 +123,22 @@ struct ScenarioCriteria {
   std::optional<double> max_rescuees_short;  ///< at most this many rescuees left behind
 };
 
+/// What the DSRV and the submarine collide as (`collision`).
+enum class CollisionModel {
+  /// "meshes": the bodies' OFF meshes (mesh_world.h). The default when both meshes are named.
+  kMeshes,
+  /// "primitives": a capsule and rim spheres against a capsule, sail box and seat discs. The
+  /// default of a file that names no meshes.
+  kPrimitives,
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   std::string source;       ///< file it came from
   double duration = 120.0;  ///< [s], > 0
   int substeps_per_second = 240;
+  CollisionModel collision = CollisionModel::kPrimitives;
   double telemetry_interval = 0.1;  ///< [s]; 0 = every substep
   double seabed_depth = 150.0;      ///< [m]
   double seabed_friction = 0.8;
