@@ -25,6 +25,24 @@ void BM_FullDockingScenario(benchmark::State& state) {
 }
 BENCHMARK(BM_FullDockingScenario)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
+// Issue 12's speed target: the aligned approach at 240 Hz, on the meshes (arg 0; at least 50
+// times real time) and on the primitives (arg 1), in one run of this program.
+void BM_AlignedApproach(benchmark::State& state) {
+  avalon::Scenario scenario =
+      avalon::LoadScenario(AVALON_ASSETS_DIR "/scenarios/aligned_approach.toml");
+  if (state.range(0) == 1) scenario.collision = avalon::CollisionModel::kPrimitives;
+  double simulated = 0;
+  for (auto _ : state) {
+    avalon::ScenarioRunner runner(scenario);
+    runner.Run();
+    simulated += runner.time();
+    benchmark::DoNotOptimize(runner.mating().phase());
+  }
+  state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.SetLabel(state.range(0) == 1 ? "primitives" : "meshes");
+}
+BENCHMARK(BM_AlignedApproach)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
 void BM_DockingSubstep(benchmark::State& state) {
   avalon::Scenario scenario =
       avalon::LoadScenario(AVALON_ASSETS_DIR "/scenarios/aligned_approach.toml");
