@@ -1,6 +1,12 @@
 # Tests of the scenario runner: scenario files, and the issue's docking checks on the scenarios of
-# assets/scenarios. The benchmark runs the full docking scenario without rendering.
-avalon_add_test(avalon_scenario_tests SOURCES scenario_test.cc)
+# assets/scenarios. The benchmarks run the full docking scenario without rendering, and the mesh
+# world's design choices one by one.
+avalon_add_test(avalon_scenario_tests SOURCES scenario_test.cc LIBS avalon::docking)
 avalon_add_benchmark(avalon_scenario_benchmark ${PROJECT_SOURCE_DIR}/tests/benchmarks/scenario_benchmark.cc)
 avalon_add_benchmark(avalon_mesh_world_benchmark
   ${PROJECT_SOURCE_DIR}/tests/benchmarks/mesh_world_benchmark.cc)
+foreach(benchmark avalon_scenario_benchmark avalon_mesh_world_benchmark)
+  if(TARGET ${benchmark})
+    target_link_libraries(${benchmark} PRIVATE avalon::docking)
+  endif()
+endforeach()
