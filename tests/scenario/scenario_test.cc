@@ -195,15 +195,19 @@ TEST(DockingScenario, AlignedApproachSealsWithinItsExpectedTime) {
 }
 
 TEST(DockingScenario, AlignedApproachSealsAtHalfAndDoubleTheSubstepRate) {
-  // Jolt's check: the same scenario at 1, 2 and 4 substeps per frame tells the same story.
-  for (int rate : {120, 240, 480}) {
+  // Jolt's check: the same scenario at 1, 2 and 4 substeps per frame tells the same story: each
+  // seals, within 5 s of the 240 Hz run (guidance timing, not a precision effect).
+  double reference = -1;
+  for (int rate : {240, 120, 480}) {
     Scenario s = LoadScenario(kScenarios + "aligned_approach.toml");
     s.substeps_per_second = rate;
     ScenarioRunner runner(s);
     runner.Run();
     const double sealed = runner.Summary().phase_times[int(MatingPhase::kSealed)];
     EXPECT_GT(sealed, 0) << rate;
-    EXPECT_NEAR(sealed, 133.0, 5.0) << rate;  // guidance timing, not a precision effect
+    EXPECT_LT(sealed, s.criteria.within) << rate;
+    if (reference < 0) reference = sealed;
+    EXPECT_NEAR(sealed, reference, 5.0) << rate;
   }
 }
 
@@ -292,14 +296,21 @@ TEST(DockingScenario, AfterFloodingTheDsrvLiftsClearOfTheSeat) {
 }
 
 TEST(DockingScenario, DsrvDrivenAtTheHullIsStoppedNeverPassingThrough) {
+  // Driven at the hull 2 m above its axis, the DSRV is stopped and then, still under thrust,
+  // slides up over the curved hull: it may go over, never through. Contact penetration stays
+  // within Bullet's slop, and O (inside a 1.2 m ball of the DSRV's hull) never comes closer to
+  // the submarine's axis than the two radii (amidships the hull is a 5.03 m cylinder).
   ScenarioRunner runner(LoadScenario(kScenarios + "hull_collision.toml"));
-  runner.Run();
+  double closest = 1e300;
+  while (!runner.finished()) {
+    runner.Step();
+    const Vector3 p = runner.dsrv_state().position_ned - runner.submarine().motion().position_ned;
+    closest = std::min(closest, std::hypot(p.y(), p.z()));
+  }
   const ScenarioSummary r = runner.Summary();
   EXPECT_TRUE(r.hull_contact);
-  // Contact penetration stays within Bullet's slop, and the DSRV is still on its own side
-  // (west of the hull: east < −(R_sub + R_dsrv) + slop).
   EXPECT_GT(r.min_clearance, -0.05);
-  EXPECT_LT(runner.dsrv_state().position_ned.y(), -(5.03 + 1.2) + 0.05);
+  EXPECT_GT(closest, 5.03 + 1.2 - 0.05);
 }
 
 TEST(DockingScenario, SameScenarioTwiceGivesBitIdenticalTelemetry) {

@@ -6,11 +6,26 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 
+#include "avalon/geometry/triangle_mesh.h"
+
 namespace avalon::internal {
 namespace {
 
 btTransform ToTransform(const Matrix3& R, const Vector3& p) {
   return btTransform(ToBullet(R), ToBullet(p));
+}
+
+// A mesh contact point within this of the rim face or a seat face (along its axis) lies on it:
+// the collision margin and the solver's slop, with room [m].
+constexpr double kFaceTolerance = 0.03;
+
+// A mesh in the SNAME frame S (FRD) of its body, from the file's axes.
+TriangleMesh LoadMeshS(const std::filesystem::path& path, const std::string& axes) {
+  MeshImport import;
+  import.path = path;
+  import.axes = axes;
+  import.body_axes = "FRD";
+  return LoadMesh(import).mesh;
 }
 
 }  // namespace
@@ -36,6 +51,18 @@ DockingWorld::~DockingWorld() {
   if (dsrv_body) world->removeRigidBody(dsrv_body.get());
   if (sub_body) world->removeRigidBody(sub_body.get());
   world->removeRigidBody(seabed_body.get());
+}
+
+void DockingWorld::BuildMeshes(const Scenario& sc, const VehicleModel& model) {
+  meshes = sc.collision == CollisionModel::kMeshes;
+  if (!meshes) return;
+  seats = sc.submarine.seats;
+  std::vector<Vector3> seat_centers;
+  for (const SeatSpec& seat : seats) seat_centers.push_back(seat.position);
+  mesh_shapes =
+      BuildDockingShapes(LoadMeshS(sc.dsrv.mesh, sc.dsrv.mesh_axes), model.R_BS,
+                         model.mass.center_of_gravity, sc.dsrv.rim_center, sc.dsrv.rim_axis,
+                         LoadMeshS(sc.submarine.mesh, sc.submarine.mesh_axes), seat_centers);
 }
 
 SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc) {
@@ -71,6 +98,14 @@ SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc) {
     const Vector3 axis_ned = R_NS.col(0);
     const double half = 0.5 * ss.length - radius;
     motion.position_ned.z() = sc.seabed_depth - radius - half * std::abs(axis_ned.z());
+    if (meshes) {
+      // The hull's lowest point on the bed (mesh_world.h: appendages below it are dug in).
+      double lowest = -1e300;
+      for (const Vector3& v : mesh_shapes.submarine_hull_points) {
+        lowest = std::max(lowest, (R_NS * v).z());
+      }
+      motion.position_ned.z() = sc.seabed_depth - lowest;
+    }
     motion.speed = 0;
     motion.yaw_rate = 0;
   }
@@ -80,7 +115,9 @@ SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc) {
 void DockingWorld::AddSubmarine(const Scenario& sc, const Matrix3& R_WS_sub,
                                 const Vector3& p_W_sub) {
   const SubmarineSpec& ss = sc.submarine;
-  btRigidBody::btRigidBodyConstructionInfo sub_info(0, nullptr, sub_shape.get());
+  btCollisionShape* shape =
+      meshes ? mesh_shapes.submarine.get() : static_cast<btCollisionShape*>(sub_shape.get());
+  btRigidBody::btRigidBodyConstructionInfo sub_info(0, nullptr, shape);
   sub_info.m_startWorldTransform = ToTransform(R_WS_sub, p_W_sub);
   sub_info.m_friction = btScalar(0.8);
   sub_body = std::make_unique<btRigidBody>(sub_info);
@@ -130,9 +167,17 @@ btRigidBody* DockingWorld::AddDsrv(const Scenario& sc, const VehicleModel& model
   const Vector3 p_WB = p_WO - R_WB * p_BoO_B;
   dsrv_motion = std::make_unique<btDefaultMotionState>(ToTransform(R_WB, p_WB));
   btVector3 inertia(1, 1, 1);
-  dsrv_shape->calculateLocalInertia(btScalar(model.mass.mass), inertia);
+  btCompoundShape* shape = meshes ? mesh_shapes.dsrv.get() : dsrv_shape.get();
+  shape->calculateLocalInertia(btScalar(model.mass.mass), inertia);
   btRigidBody::btRigidBodyConstructionInfo dsrv_info(btScalar(model.mass.mass), dsrv_motion.get(),
-                                                     dsrv_shape.get(), inertia);
+                                                     shape, inertia);
+  if (meshes) {
+    auto* hull =
+        static_cast<btConvexShape*>(mesh_shapes.dsrv->getChildShape(mesh_shapes.dsrv_hull_child));
+    for (btConvexShape* piece : mesh_shapes.submarine_clearance) {
+      gjk.push_back(std::make_unique<btGjkPairDetector>(hull, piece, &simplex, nullptr));
+    }
+  }
   dsrv_info.m_friction = btScalar(ds.friction);
   dsrv_body = std::make_unique<btRigidBody>(dsrv_info);
   dsrv_body->setLinearVelocity(ToBullet(Vector3(R_WS * ds.velocity)));
@@ -156,6 +201,35 @@ DockingContacts DockingWorld::ReadContacts(int target_seat) {
       if (pt.getDistance() > kContactDistance) continue;
       c.impulse += double(pt.getAppliedImpulse());
       if (!with_sub) continue;
+      if (meshes) {
+        // Where the points lie: on the rim face (DSRV S) and on a seat face (submarine S).
+        const btVector3& a = dsrv0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+        const btVector3& b = dsrv0 ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA();
+        const Vector3 p_B = ToEigen(dsrv_body->getWorldTransform().invXform(a));
+        const Vector3 p_S = R_BS.transpose() * (p_B - p_BoO_B);
+        const RimGeometry& rim = mesh_shapes.rim;
+        const Vector3 r = p_S - rim.center_S;
+        const double axial = r.dot(rim.axis_S);
+        const bool on_rim = std::abs(axial) <= kFaceTolerance &&
+                            (r - axial * rim.axis_S).norm() <= rim.outer_radius + kFaceTolerance;
+        const Vector3 q_S = ToEigen(sub_body->getWorldTransform().invXform(b));
+        int seat_hit = -1;
+        for (int k = 0; k < int(seats.size()); ++k) {
+          const Vector3 e = q_S - seats[k].position;
+          if (std::abs(e.z()) <= kFaceTolerance &&
+              e.head<2>().norm() <= seats[k].radius + kFaceTolerance) {
+            seat_hit = k;
+          }
+        }
+        if (on_rim && seat_hit == target_seat) {
+          ++c.rim_contacts;
+          c.rim_impulse += double(pt.getAppliedImpulse());
+        } else if (!on_rim && seat_hit < 0) {
+          c.hull_contact = true;
+          c.hull_distance = std::min(c.hull_distance, double(pt.getDistance()));
+        }
+        continue;
+      }
       const int dsrv_child = dsrv0 ? pt.m_index0 : pt.m_index1;
       const int sub_child = dsrv0 ? pt.m_index1 : pt.m_index0;
       const bool rim = dsrv_child >= rim_first && dsrv_child < rim_first + rim_count;
@@ -173,6 +247,20 @@ DockingContacts DockingWorld::ReadContacts(int target_seat) {
 }
 
 double DockingWorld::GjkClearance() {
+  if (meshes) {
+    btGjkPairDetector::ClosestPointInput input;
+    input.m_transformA = dsrv_body->getWorldTransform();
+    input.m_transformB = sub_body->getWorldTransform();
+    double clearance = 1e300;
+    for (const std::unique_ptr<btGjkPairDetector>& detector : gjk) {
+      btPointCollector result;
+      detector->getClosestPoints(input, result, nullptr);
+      // No result: the pieces overlap within their margins (GJK without a penetration solver).
+      clearance =
+          std::min(clearance, result.m_hasResult ? std::max(0.0, double(result.m_distance)) : 0.0);
+    }
+    return clearance;
+  }
   // Hull clearance: GJK between the DSRV's hull capsule and the submarine's hull and sail while
   // apart; once they touch, the deepest contact point (negative: penetration).
   const btTransform X_dsrv = dsrv_body->getWorldTransform() * dsrv_shape->getChildTransform(0);

@@ -5,18 +5,22 @@
 // actions by the runner.
 //
 // World frame W: z up, gravity (0, 0, −g); the submarine's and the DSRV's body frames are as
-// runner.h states. Shapes today are primitives: the submarine a capsule hull, a sail box and one
-// disc per seat; the DSRV a capsule hull and a ring of rim spheres.
+// runner.h states. Shapes are the meshes (collision = "meshes", mesh_world.h: the DSRV's hull,
+// skirt sectors and shroud, the submarine's convex shells; contacts classified by where their
+// points lie) or primitives (the submarine a capsule hull, a sail box and one disc per seat; the
+// DSRV a capsule hull and a ring of rim spheres; contacts by child index).
 #pragma once
 
 #include <memory>
 #include <vector>
 
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <btBulletDynamicsCommon.h>
 
 #include "avalon/docking/submarine_model.h"
 #include "avalon/frames.h"
+#include "avalon/scenario/mesh_world.h"
 #include "avalon/scenario/scenario.h"
 #include "avalon/types.h"
 #include "avalon/vehicle_model.h"
@@ -44,8 +48,11 @@ struct DockingWorld {
   DockingWorld(const DockingWorld&) = delete;
   DockingWorld& operator=(const DockingWorld&) = delete;
 
+  /// For collision = "meshes": loads both meshes and builds their shapes (before BuildSubmarine
+  /// and AddDsrv, which then use them). Throws ConfigError for a bad mesh file.
+  void BuildMeshes(const Scenario& sc, const VehicleModel& model);
   /// Builds the submarine's shape and returns where it starts: a resting boat is lowered until
-  /// its lowest point touches the seabed.
+  /// its lowest point (on the meshes: its hull shell's) touches the seabed.
   SubmarineMotion BuildSubmarine(const Scenario& sc);
   /// Adds the submarine's body at X_WS (static when resting, kinematic when moving).
   void AddSubmarine(const Scenario& sc, const Matrix3& R_WS, const Vector3& p_W);
@@ -56,7 +63,7 @@ struct DockingWorld {
   /// The contacts of the last substep, for the seat `target_seat` (index in the scenario's seats).
   DockingContacts ReadContacts(int target_seat);
   /// Hull–submarine distance while apart, 0 once touching [m] (GJK between the DSRV's hull and
-  /// the submarine's hull and sail).
+  /// the submarine's hull and sail; on the meshes, every submarine piece but the seats).
   double GjkClearance();
 
   btDefaultCollisionConfiguration collision_configuration;
@@ -82,6 +89,13 @@ struct DockingWorld {
   btConvexShape* sub_hull = nullptr;
   btConvexShape* sub_sail = nullptr;
   btVoronoiSimplexSolver simplex;
+  // The mesh world: its shapes, the seats whose faces classify contact points, and one GJK
+  // detector per submarine piece kept from substep to substep (its cached axis keeps the next
+  // query short).
+  bool meshes = false;
+  DockingShapes mesh_shapes;
+  std::vector<SeatSpec> seats;
+  std::vector<std::unique_ptr<btGjkPairDetector>> gjk;
   Matrix3 R_BS = Matrix3::Identity();  ///< the DSRV's SNAME frame S in its body frame B
   Vector3 p_BoO_B = Vector3::Zero();   ///< from the DSRV's body origin to O [m], B
 };

@@ -93,6 +93,9 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
   const NedFrame& ned = water_->ned();
   const Matrix3 R_WN = ned.R_WN();
 
+  // The vehicle first: the DSRV's mesh is placed in its body frame.
+  Vehicle vehicle = LoadVehicle(sc.dsrv.vehicle_file, sc.dsrv.configuration);
+  m.world.BuildMeshes(sc, vehicle.model);
   // The submarine's shape and start, its kinematic model, then its body at the model's pose.
   const SubmarineMotion motion = m.world.BuildSubmarine(sc);
   sub_model_ = std::make_unique<SubmarineModel>(sc.submarine.model, motion);
@@ -102,9 +105,18 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
   sub_body_ = m.world.sub_body.get();
 
   // DSRV: the vehicle file's model and actuators on its body.
-  Vehicle vehicle = LoadVehicle(sc.dsrv.vehicle_file, sc.dsrv.configuration);
   const DsrvSpec& ds = sc.dsrv;
   dsrv_body_ = m.world.AddDsrv(sc, vehicle.model, ned);
+  // Until a landing goal names one, the target seat is the one nearest the rim at the start.
+  {
+    const Vector3 rim_W =
+        ned.PositionWorld(ds.position_ned) + R_WN * RotationFromEuler(ds.attitude) * ds.rim_center;
+    double best = 1e300;
+    for (size_t i = 0; i < sc.submarine.seats.size(); ++i) {
+      const double d = (p_W_sub + R_WS_sub * sc.submarine.seats[i].position - rim_W).norm();
+      if (d < best) best = d, target_seat_ = int(i);
+    }
+  }
 
   mating_ = std::make_unique<MatingMonitor>(sc.mating);
   vehicle.effectors.push_back(
