@@ -85,7 +85,12 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   output_ = path;
   partial_ = PartialPath(path).string();
   // ffmpeg cannot say why it could not open its output: a folder that takes no file is found here.
-  { OutputFile probe(partial_); }
+  if (FILE* probe = std::fopen(partial_.c_str(), "wb")) {
+    std::fclose(probe);
+    RemovePartial(partial_);
+  } else {
+    throw OutputError(path + ": cannot create the video (" + std::strerror(errno) + ")");
+  }
   // A socket rather than a pipe: send() with MSG_NOSIGNAL reports a dead ffmpeg as EPIPE instead
   // of raising SIGPIPE in the whole program.
   int fds[2];

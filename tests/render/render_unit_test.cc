@@ -261,14 +261,16 @@ TEST(VideoWriter, EncodesAnMp4ThroughFfmpeg) {
 
 TEST(VideoWriter, ReportsAnUnwritableOutput) {
   if (!FfmpegAvailable()) GTEST_SKIP() << "ffmpeg is not on PATH";
-  VideoWriter writer("/nonexistent-dir/x/video.mp4", 16, 16, 10);
-  // ffmpeg fails to open the output; the error surfaces on a write or on Close, never a crash.
-  EXPECT_THROW(
-      {
-        for (int i = 0; i < 200; ++i) writer.Write(Gradient(16, 16, i));
-        writer.Close();
-      },
-      std::runtime_error);
+  // A folder that takes no file is found before ffmpeg starts, and named with the reason.
+  try {
+    VideoWriter writer("/nonexistent-dir/x/video.mp4", 16, 16, 10);
+    for (int i = 0; i < 200; ++i) writer.Write(Gradient(16, 16, i));
+    writer.Close();
+    ADD_FAILURE() << "a video was written under /nonexistent-dir";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent-dir/x/video.mp4: cannot create the video (No such file or directory)");
+  }
 }
 
 }  // namespace
