@@ -60,7 +60,7 @@ if(AVALON_BUILD_TESTS)
   add_subdirectory(dis)
   add_subdirectory(dis_faults)
   # Inputs the fuzzers once found faults with (tests/fuzz/, docs/reliability.md).
-  avalon_add_test(avalon_fuzz_regression_tests SOURCES fuzz/regressions_test.cc)
+  avalon_add_test(avalon_fuzz_regression_tests SOURCES fuzz/regressions_test.cc LIBS avalon::docking)
   add_subdirectory(scenario)
   if(TARGET avalon_render)
     add_subdirectory(render)

@@ -16,7 +16,7 @@ endfunction()
 avalon_add_fuzzer(fuzz_mesh fuzz_mesh.cc avalon::avalon)
 target_include_directories(fuzz_mesh PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)  # off_scan.h
 avalon_add_fuzzer(fuzz_vehicle_file fuzz_vehicle_file.cc avalon::avalon)
-avalon_add_fuzzer(fuzz_scenario fuzz_scenario.cc avalon::avalon)
+avalon_add_fuzzer(fuzz_scenario fuzz_scenario.cc avalon::docking)
 target_compile_definitions(fuzz_scenario PRIVATE
   AVALON_FUZZ_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 # The DIS decoder and listener: the target tests/dis has always had (its corpus is tests/dis/corpus).
