@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 
@@ -26,6 +27,60 @@ TriangleMesh LoadMeshS(const std::filesystem::path& path, const std::string& axe
   import.axes = axes;
   import.body_axes = "FRD";
   return LoadMesh(import).mesh;
+}
+
+// A capsule around a convex hull: the segment along the longest side of its bounding box through
+// the box's centre, spanning every point's projection, and the farthest point's distance from
+// that line plus the margin. Every point lies within r of the segment.
+DockingWorld::BoundingCapsule CapsuleOf(const btConvexHullShape& hull) {
+  const btVector3* points = hull.getUnscaledPoints();
+  const int n = hull.getNumPoints();
+  Vector3 lo = ToEigen(points[0]), hi = lo;
+  for (int i = 1; i < n; ++i) {
+    lo = lo.cwiseMin(ToEigen(points[i]));
+    hi = hi.cwiseMax(ToEigen(points[i]));
+  }
+  int k = 0;
+  (hi - lo).maxCoeff(&k);
+  const Vector3 c = 0.5 * (lo + hi);
+  const Vector3 u = Vector3::Unit(k);
+  double t0 = 1e300, t1 = -1e300, r = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vector3 d = ToEigen(points[i]) - c;
+    const double t = d.dot(u);
+    t0 = std::min(t0, t);
+    t1 = std::max(t1, t);
+    r = std::max(r, (d - t * u).norm());
+  }
+  return {c + t0 * u, c + t1 * u, r + double(hull.getMargin())};
+}
+
+// Distance between segments p0–p1 and q0–q1 (Ericson, Real-Time Collision Detection, 5.1.9).
+double SegmentDistance(const Vector3& p0, const Vector3& p1, const Vector3& q0, const Vector3& q1) {
+  const Vector3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a <= 1e-12 && e <= 1e-12) return r.norm();
+  if (a <= 1e-12) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-12) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), den = a * e - b * b;
+      s = den > 1e-12 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p0 + s * d1) - (q0 + t * d2)).norm();
 }
 
 }  // namespace
@@ -56,6 +111,11 @@ DockingWorld::~DockingWorld() {
 void DockingWorld::BuildMeshes(const Scenario& sc, const VehicleModel& model) {
   meshes = sc.collision == CollisionModel::kMeshes;
   if (!meshes) return;
+  // Penetration is always recovered by split impulses, which move the bodies apart without
+  // giving them velocity: Baumgarte recovery (Bullet's default for penetrations shallower than
+  // 4 cm) made a 1 m/s ram on the hull rebound at 0.34 m/s.
+  world->getSolverInfo().m_splitImpulse = 1;
+  world->getSolverInfo().m_splitImpulsePenetrationThreshold = 0;
   seats = sc.submarine.seats;
   std::vector<Vector3> seat_centers;
   for (const SeatSpec& seat : seats) seat_centers.push_back(seat.position);
@@ -63,6 +123,8 @@ void DockingWorld::BuildMeshes(const Scenario& sc, const VehicleModel& model) {
       BuildDockingShapes(LoadMeshS(sc.dsrv.mesh, sc.dsrv.mesh_axes), model.R_BS,
                          model.mass.center_of_gravity, sc.dsrv.rim_center, sc.dsrv.rim_axis,
                          LoadMeshS(sc.submarine.mesh, sc.submarine.mesh_axes), seat_centers);
+  // Contact points are classified against the seat faces the mesh has.
+  for (size_t i = 0; i < seats.size(); ++i) seats[i].position = mesh_shapes.seat_faces_S[i];
 }
 
 SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc) {
@@ -174,8 +236,10 @@ btRigidBody* DockingWorld::AddDsrv(const Scenario& sc, const VehicleModel& model
   if (meshes) {
     auto* hull =
         static_cast<btConvexShape*>(mesh_shapes.dsrv->getChildShape(mesh_shapes.dsrv_hull_child));
+    dsrv_capsule = CapsuleOf(*static_cast<btConvexHullShape*>(hull));
     for (btConvexShape* piece : mesh_shapes.submarine_clearance) {
       gjk.push_back(std::make_unique<btGjkPairDetector>(hull, piece, &simplex, nullptr));
+      piece_capsules.push_back(CapsuleOf(*static_cast<btConvexHullShape*>(piece)));
     }
   }
   dsrv_info.m_friction = btScalar(ds.friction);
@@ -252,7 +316,18 @@ double DockingWorld::GjkClearance() {
     input.m_transformA = dsrv_body->getWorldTransform();
     input.m_transformB = sub_body->getWorldTransform();
     double clearance = 1e300;
-    for (const std::unique_ptr<btGjkPairDetector>& detector : gjk) {
+    // The DSRV's capsule in the submarine's frame S.
+    const btTransform X_SB = input.m_transformB.inverse() * input.m_transformA;
+    const Vector3 a = ToEigen(X_SB(ToBullet(dsrv_capsule.a)));
+    const Vector3 b = ToEigen(X_SB(ToBullet(dsrv_capsule.b)));
+    for (size_t i = 0; i < gjk.size(); ++i) {
+      const BoundingCapsule& q = piece_capsules[i];
+      const double bound = SegmentDistance(a, b, q.a, q.b) - dsrv_capsule.r - q.r;
+      if (bound > kExactClearance) {
+        clearance = std::min(clearance, bound);
+        continue;
+      }
+      const std::unique_ptr<btGjkPairDetector>& detector = gjk[i];
       btPointCollector result;
       detector->getClosestPoints(input, result, nullptr);
       // No result: the pieces overlap within their margins (GJK without a penetration solver).

@@ -40,6 +40,8 @@ struct DockingContacts {
 constexpr double kGravity = 9.80665;
 /// A manifold point closer than this is a contact [m].
 constexpr double kContactDistance = 0.01;
+/// On the meshes the clearance is exact (GJK) below this [m], a lower bound above it.
+constexpr double kExactClearance = 0.25;
 
 struct DockingWorld {
   /// The dynamics world with deterministic solver settings, gravity (0, 0, −g) and the seabed.
@@ -63,7 +65,10 @@ struct DockingWorld {
   /// The contacts of the last substep, for the seat `target_seat` (index in the scenario's seats).
   DockingContacts ReadContacts(int target_seat);
   /// Hull–submarine distance while apart, 0 once touching [m] (GJK between the DSRV's hull and
-  /// the submarine's hull and sail; on the meshes, every submarine piece but the seats).
+  /// the submarine's hull and sail; on the meshes, every submarine piece but the seats). On the
+  /// meshes GJK runs only for a piece whose bounding capsules come within kExactClearance of the
+  /// DSRV's; farther, the capsules' distance stands in (a lower bound, close for these
+  /// cylindrical hulls): GJK on finely tessellated hulls costs ~120 µs a substep.
   double GjkClearance();
 
   btDefaultCollisionConfiguration collision_configuration;
@@ -96,8 +101,15 @@ struct DockingWorld {
   DockingShapes mesh_shapes;
   std::vector<SeatSpec> seats;
   std::vector<std::unique_ptr<btGjkPairDetector>> gjk;
-  Matrix3 R_BS = Matrix3::Identity();  ///< the DSRV's SNAME frame S in its body frame B
-  Vector3 p_BoO_B = Vector3::Zero();   ///< from the DSRV's body origin to O [m], B
+  /// A capsule around a convex piece in its body's frame: the segment a–b, radius r [m].
+  struct BoundingCapsule {
+    Vector3 a = Vector3::Zero(), b = Vector3::Zero();
+    double r = 0;
+  };
+  BoundingCapsule dsrv_capsule;                 // DSRV B frame
+  std::vector<BoundingCapsule> piece_capsules;  // submarine S frame, one per gjk detector
+  Matrix3 R_BS = Matrix3::Identity();           ///< the DSRV's SNAME frame S in its body frame B
+  Vector3 p_BoO_B = Vector3::Zero();            ///< from the DSRV's body origin to O [m], B
 };
 
 }  // namespace avalon::internal

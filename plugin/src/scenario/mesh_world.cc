@@ -134,7 +134,11 @@ DockingShapes BuildDockingShapes(const TriangleMesh& dsrv_S, const Matrix3& R_BS
   std::vector<bool> is_seat(sub_shells.size(), false);
   for (const Vector3& c : seat_centers_S) {
     const int s = NearestShell(sub_shells, c, -1);
-    if (s >= 0) is_seat[s] = true;
+    if (s < 0) throw std::invalid_argument("the submarine mesh has no shell for a seat");
+    is_seat[s] = true;
+    double up = -1e300;
+    for (const Vector3& v : sub_shells[s].vertices) up = std::max(up, c.z() - v.z());
+    out.seat_faces_S.push_back(c - Vector3(0, 0, up));
   }
   auto compound = std::make_unique<btCompoundShape>(true, int(sub_shells.size()));
   for (size_t i = 0; i < sub_shells.size(); ++i) {

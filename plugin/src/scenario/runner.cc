@@ -153,6 +153,8 @@ ScenarioRunner::~ScenarioRunner() {
   dsrv_.reset();
 }
 
+int ScenarioRunner::rim_contact_points() const { return impl_->contacts.rim_contacts; }
+
 const VehicleState& ScenarioRunner::dsrv_state() const { return dsrv_->action().state(); }
 
 bool ScenarioRunner::finished() const { return time_ >= scenario_.duration - 0.5 * substep_; }

@@ -64,6 +64,10 @@ struct DockingShapes {
   /// The vertices of the submarine's hull shell (its largest), S: the resting boat's keel is
   /// its lowest point; planes and rudders below it are taken as dug into the bed.
   std::vector<Vector3> submarine_hull_points;
+  /// Each seat's face as the mesh has it (S): the centre given, moved along the seat's outward
+  /// normal (−z in S) to the seat shell's farthest vertex. Contact points are classified against
+  /// these; the guidance aims at the features' seats.
+  std::vector<Vector3> seat_faces_S;
   int submarine_pieces = 0;  ///< convex children (0 for the BVH)
   std::vector<std::unique_ptr<btCollisionShape>> owned;
   std::vector<btScalar> bvh_vertices;

@@ -93,6 +93,8 @@ class ScenarioRunner {
   const std::vector<std::string>& channel_names() const { return channel_names_; }
   /// Present hull clearance DSRV–submarine [m] (negative: penetration).
   double clearance() const { return clearance_; }
+  /// Rim–seat contact points of the last substep (on the target seat).
+  int rim_contact_points() const;
   /// The target seat's centre and outward normal in W.
   Vector3 seat_center_W() const;
   Vector3 seat_normal_W() const;
