@@ -67,7 +67,8 @@ TEST(DisDockingRun, GhostOfTheDsrvStaysWithinThresholdPlusOneFrame) {
   EXPECT_GT(updates, 3);
   EXPECT_LE(worst_margin, 0.0) << "worst Ghost error " << worst_error << " m";
   EXPECT_GT(worst_error, 0.5 * entity.player.position_threshold) << "the bound is not slack";
-  EXPECT_EQ(runner.mating().phase(), MatingPhase::kSealed) << "the run should end sealed";
+  // On the meshes the skirt seals at 126 s and the hatches open 20 s later, before the end.
+  EXPECT_GE(runner.mating().phase_time(MatingPhase::kSealed), 0) << "the run should seal";
 }
 
 }  // namespace
