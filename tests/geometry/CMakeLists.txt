@@ -14,6 +14,7 @@ if(AVALON_BUILD_TESTS)
       mass_properties_test.cc
       mesh_hull_test.cc
       mesh_import_config_test.cc
+      mesh_parts_test.cc
       triangle_mesh_test.cc
     LIBS avalon_geometry_test_support tomlplusplus::tomlplusplus)
   # mesh_import_config_test.cc checks an internal reader (plugin/src/geometry/).
