@@ -70,3 +70,11 @@ if(AVALON_BUILD_TESTS AND AVALON_CLANG_FORMAT)
     COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${AVALON_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
 endif()
+
+# The repository is complete on its own: no doc or comment cites a file that is not in it.
+find_program(AVALON_GIT git)
+if(AVALON_BUILD_TESTS AND AVALON_GIT)
+  add_test(NAME Docs.CiteOnlyFilesInTheRepository
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckDocLinks.cmake)
+endif()

@@ -1,5 +1,5 @@
 // Added mass of simple shapes against Lamb's published coefficients (Lamb 1932 §373; the table of
-// /work reference vehicle-data.md §5, which reproduces Lamb's and Blevins' tables).
+// docs/references.md §5, which reproduces Lamb's and Blevins' tables).
 #include "avalon/added_mass.h"
 
 #include <gtest/gtest.h>
@@ -24,7 +24,7 @@ TEST(LambIntegrals, SumToTwoForAnyEllipsoid) {
 }
 
 TEST(SphereAddedMass, IsHalfTheDisplacedMass) {
-  // r = 0.5 m, ρ = 1025: A = 268.344 kg (vehicle-data.md §5).
+  // r = 0.5 m, ρ = 1025: A = 268.344 kg (docs/references.md §5).
   const Matrix6 m = SphereAddedMass(0.5, kRho);
   EXPECT_NEAR(m(0, 0), 268.344, 1e-3);
   EXPECT_NEAR(m(1, 1), 268.344, 1e-3);
@@ -53,7 +53,7 @@ TEST_P(ProlateSpheroid, MatchesLambsTable) {
   EXPECT_NEAR(m(3, 3), 0.0, 1e-9 * mass);  // a body of revolution entrains no fluid in roll
 }
 
-// Values of vehicle-data.md §5 (Lamb's k1, k2, k').
+// Values of docs/references.md §5 (Lamb's k1, k2, k').
 INSTANTIATE_TEST_SUITE_P(LambTable, ProlateSpheroid,
                          ::testing::Values(SpheroidCase{1.5, 0.303749, 0.622084, 0.095124},
                                            SpheroidCase{2.0, 0.210015, 0.704210, 0.239424},
@@ -61,7 +61,7 @@ INSTANTIATE_TEST_SUITE_P(LambTable, ProlateSpheroid,
                                            SpheroidCase{10.0, 0.020706, 0.960235, 0.883538}));
 
 TEST(ProlateSpheroid, DependsOnShapeNotSize) {
-  // Stonefish's Lamb factor changes with absolute size (anchors-hydrodynamics.md §2.4); ours must
+  // Stonefish's Lamb factor changes with absolute size (docs/references.md §6.1); ours must
   // scale exactly with the displaced mass.
   const Matrix6 small = ProlateSpheroidAddedMass(1.0, 0.2, kRho);
   const Matrix6 large = ProlateSpheroidAddedMass(10.0, 2.0, kRho);

@@ -1,4 +1,4 @@
-// avalon-manoeuvre: runs the standard manoeuvres of vehicle-data.md §4 on a vehicle file and
+// avalon-manoeuvre: runs the standard manoeuvres of docs/references.md §4 on a vehicle file and
 // prints their figures.
 //
 //   avalon-manoeuvre assets/vehicles/nps_auv2.toml --turn 20 --zigzag 20/20

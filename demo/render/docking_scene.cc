@@ -7,7 +7,7 @@
 namespace avalon {
 namespace {
 
-// Dimensions of the primitive stand-ins (vehicle-data.md): DSRV 15 m long, 2.4 m diameter;
+// Dimensions of the primitive stand-ins (docs/references.md): DSRV 15 m long, 2.4 m diameter;
 // 688-class submarine 110 m long, 10 m beam.
 constexpr float kDsrvHalfLength = 7.5f;
 constexpr float kDsrvRadius = 1.2f;

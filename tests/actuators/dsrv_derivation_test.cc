@@ -18,7 +18,7 @@ namespace {
 constexpr double kPi = 3.141592653589793;
 constexpr double kRho = 1025.0;
 
-// Facts (vehicle-data.md §3.1, Zehner 1993 Appendix C) and assumptions, as in the file.
+// Facts (docs/references.md §3.1, Zehner 1993 Appendix C) and assumptions, as in the file.
 constexpr double kLength = 15.0, kRadius = 1.2;         // 15 m × 2.4 m [SRC]
 constexpr double kDisplacement = 37000.0;               // 37 t submerged [SRC]
 constexpr double kTopSpeed = 4 * 1852.0 / 3600.0;       // 4 kn [SRC]
@@ -61,7 +61,7 @@ TEST(DsrvDerivation, AddedMassIsStripTheoryOverTheProfile) {
     const double ma = kRho * kPi * Radius(x) * Radius(x);
     i0 += ma * h, i1 += x * ma * h, i2 += x * x * ma * h;
   }
-  // Axial: Lamb's k₁ for the spheroid of the same L/D (vehicle-data.md §5).
+  // Axial: Lamb's k₁ for the spheroid of the same L/D (docs/references.md §5).
   const double e = std::sqrt(1 - std::pow(2 * kRadius / kLength, 2));
   const double a0 = 2 * (1 - e * e) / std::pow(e, 3) * (0.5 * std::log((1 + e) / (1 - e)) - e);
   const double k1 = a0 / (2 - a0);

@@ -1,4 +1,4 @@
-// The three vehicle files against published data (vehicle-data.md): REMUS 100 (Prestero 2001),
+// The three vehicle files against published data (docs/references.md): REMUS 100 (Prestero 2001),
 // NPS AUV II (Healey & Lienard 1993) and the DSRV (its documented performance). The same action
 // and actuator code drive all three.
 #include <algorithm>
@@ -114,7 +114,7 @@ TEST(Remus100, CoefficientsKeepPresteroMunkAndSymmetryIdentities) {
 }
 
 TEST(Remus100, AxialAddedMassMatchesLambForItsLengthToDiameter) {
-  // vehicle-data.md §5: Xu̇ = −k₁(L/D)·ρ(4/3)π(l/2)(d/2)², l = 1.33 m, d = 0.191 m, ρ = 1030.
+  // docs/references.md §5: Xu̇ = −k₁(L/D)·ρ(4/3)π(l/2)(d/2)², l = 1.33 m, d = 0.191 m, ρ = 1030.
   const Matrix6 spheroid = ProlateSpheroidAddedMass(1.33, 0.191, 1030.0);
   const VehicleModel m = LoadVehicleModel(kVehicles + "remus100.toml");
   EXPECT_NEAR(m.added_mass.matrix(0, 0), spheroid(0, 0), 0.02 * spheroid(0, 0));  // 0.930 vs 0.939
@@ -316,7 +316,7 @@ ManoeuvreSettings DsrvRun(const std::string& configuration = "") {
   return s;
 }
 
-constexpr double kDsrvTopSpeed = 4 * 1852.0 / 3600.0;  // 4 kn, vehicle-data.md §3.1
+constexpr double kDsrvTopSpeed = 4 * 1852.0 / 3600.0;  // 4 kn, docs/references.md §3.1
 
 TEST(Dsrv, ReachesItsDocumentedTopSpeedAtFullPropulsorPower) {
   for (const std::string configuration : {"vectored", "planes"}) {

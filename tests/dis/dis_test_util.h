@@ -11,7 +11,7 @@
 
 namespace avalon::test {
 
-/// The worked DIS 7 example of shared/reference/dis-entity-state-pdu.md §2: produced identically
+/// The worked DIS 7 example of docs/references.md §7: produced identically
 /// by a hand encoder and by open-dis 1.3.6 (site 1, application 2, entity 3, DSRV, DRM_RVW).
 inline constexpr std::string_view kGoldenEspduHex =
     "07010101800000010090000000010002000301000104"

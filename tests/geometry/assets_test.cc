@@ -28,7 +28,7 @@ TEST(Assets, EveryCommittedMeshLoadsWithoutRepairs) {
 }
 
 TEST(Assets, DsrvHullHasThePublishedSize) {
-  // reference/vehicle-data.md: 49 ft 2 in (15.0 m) long, 8 ft (2.4 m) diameter.
+  // docs/references.md: 49 ft 2 in (15.0 m) long, 8 ft (2.4 m) diameter.
   const TriangleMesh dsrv = LoadMesh({MeshPath("dsrv_hull")}).mesh;
   const Vector3 extent = dsrv.BoundsMax() - dsrv.BoundsMin();
   EXPECT_NEAR(extent.x(), 15.0, 0.05);
@@ -44,7 +44,7 @@ TEST(Assets, DsrvHullHasThePublishedSize) {
 }
 
 TEST(Assets, SubmarineHasThePublishedLength) {
-  // reference/vehicle-data.md: 688 class, 362 ft (110.3 m) long.
+  // docs/references.md: 688 class, 362 ft (110.3 m) long.
   const TriangleMesh submarine = LoadMesh({MeshPath("submarine")}).mesh;
   EXPECT_NEAR(submarine.BoundsMax().x() - submarine.BoundsMin().x(), 110.3, 0.2);
 }

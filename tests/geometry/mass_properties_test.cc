@@ -185,7 +185,7 @@ TEST(EquivalentEllipsoid, SphereAddedMassIsHalfTheDisplacedMass) {
 
 TEST(EquivalentEllipsoid, SpheroidAddedMassIsLambsWhateverTheSize) {
   // A 5:1 prolate spheroid has Lamb's k1 = 0.059 (axial added mass over displaced mass), at any
-  // absolute size (Stonefish's factor varies with size: reference/anchors-hydrodynamics.md §2).
+  // absolute size (Stonefish's factor varies with size: docs/references.md §6.1).
   for (double scale : {0.2, 1.0, 30.0}) {
     TriangleMesh mesh = MakeUvSphere(1.0, 48, 96);
     for (Vector3& v : mesh.vertices) v = scale * Vector3(5 * v.z(), v.x(), v.y());

@@ -170,7 +170,7 @@ TEST(Mesh, DockingSceneFallsBackToPrimitivesWithoutAssets) {
   const DockingSceneIds ids = BuildDockingScene(&scene, settings, &primitives);
   EXPECT_TRUE(primitives);
   EXPECT_EQ(scene.lights().size(), 4u);  // three on the DSRV, one on the seabed light
-  // The DSRV primitive has the real DSRV's 15 m length (vehicle-data.md).
+  // The DSRV primitive has the real DSRV's 15 m length (docs/references.md).
   const MeshData& dsrv = scene.meshes()[scene.object(ids.dsrv).mesh];
   EXPECT_NEAR(dsrv.BoundsMax().x() - dsrv.BoundsMin().x(), 15.0f, 0.01f);
 }

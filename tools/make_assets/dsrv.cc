@@ -15,7 +15,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kFoot = 0.3048;  // [m]
 
-// Hull (vehicle-data.md 3.1: 15 m long, 8 ft = 2.4 m diameter; origin at mid-length).
+// Hull (docs/references.md 3.1: 15 m long, 8 ft = 2.4 m diameter; origin at mid-length).
 constexpr double kLength = 15.0;
 constexpr double kRadius = 1.2;
 constexpr double kBowTip = 0.5 * kLength;  // 7.5 m
@@ -33,7 +33,7 @@ constexpr double kVerticalX = 21.7 * kFoot;    // 6.614 m
 constexpr double kTunnelHalfLength = 0.25;     // Assumption: 0.5 m ducts, along x.
 constexpr double kTunnelHalfAngle = 15.0;      // [deg] Half-width around the hull, one 24th turn.
 
-// Mating skirt (vehicle-data.md 3.1: under the centre sphere; clear diameter ~53 in = 1.35 m,
+// Mating skirt (docs/references.md 3.1: under the centre sphere; clear diameter ~53 in = 1.35 m,
 // low confidence).
 constexpr double kSkirtX = 0.0;
 constexpr double kSkirtInnerRadius = 0.675;
@@ -41,14 +41,14 @@ constexpr double kSkirtOuterRadius = 0.775;  // Assumption: 0.1 m wall.
 constexpr double kSkirtDepth = 0.6;          // Assumption: rim 0.6 m below the keel.
 constexpr double kSkirtRimZ = -kRadius - kSkirtDepth;
 
-// Propulsor shroud (vehicle-data.md 3.1: propeller in a movable control shroud).
+// Propulsor shroud (docs/references.md 3.1: propeller in a movable control shroud).
 constexpr double kShroudLeadingX = -6.95;            // Assumption.
 constexpr double kShroudTrailingX = -0.5 * kLength;  // Shroud ends the 15 m overall length.
 constexpr double kShroudInnerRadius = 0.75;          // Assumption.
 constexpr double kShroudOuterRadius = 0.86;          // Assumption.
 constexpr double kPropellerX = -7.2;                 // Assumption: inside the shroud.
 
-// Pressure spheres (vehicle-data.md 3.1: three 7.5 ft = 2.29 m spheres; spacing assumed).
+// Pressure spheres (docs/references.md 3.1: three 7.5 ft = 2.29 m spheres; spacing assumed).
 constexpr double kSphereDiameter = 2.29;
 constexpr double kSphereSpacing = 2.6;
 

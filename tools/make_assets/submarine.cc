@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Hull (vehicle-data.md 3.3: 362 ft = 110.3 m long, 33 ft = 10.06 m beam).
+// Hull (docs/references.md 3.3: 362 ft = 110.3 m long, 33 ft = 10.06 m beam).
 constexpr double kLength = 110.3;
 constexpr double kRadius = 0.5 * 10.06;
 constexpr double kBowTip = 0.5 * kLength;
@@ -39,7 +39,7 @@ constexpr double kTailHalfThickness = 0.25;
 constexpr double kTailRoot = 1.0;  // Inside the hull (its radius is 1.77-2.42 m there).
 constexpr double kTailTip = 6.5;
 
-// Rescue-hatch seats: 25-inch (0.64 m) upper access hatch (vehicle-data.md 3.1); the seat is a
+// Rescue-hatch seats: 25-inch (0.64 m) upper access hatch (docs/references.md 3.1); the seat is a
 // flat annulus around it. Outer diameter, height and positions are assumptions: wide enough for
 // the DSRV's 1.55 m skirt rim, and far enough from the sail for the 15 m DSRV to mate.
 constexpr double kSeatInnerRadius = 0.5 * 25.0 * 0.0254;  // 0.3175 m

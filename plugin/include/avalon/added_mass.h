@@ -23,7 +23,8 @@ Matrix6 EllipsoidAddedMass(double a, double b, double c, double density);
 Matrix6 ProlateSpheroidAddedMass(double length, double diameter, double density);
 /// Circular cylinder of length L and diameter D along x: strip theory for sway, heave, pitch and
 /// yaw (ρπr² per metre, ρπr²L³/12); axial from the prolate spheroid of the same L/D scaled to the
-/// cylinder's volume (an approximation, stated in docs/added_mass.md); none in roll.
+/// cylinder's volume (an approximation; docs/references.md §5 gives the spheroid's k₁); none in
+/// roll.
 Matrix6 CylinderAddedMass(double length, double diameter, double density);
 
 /// M_A about point O given it about point P, p_OP from O (Fossen 2011 §3.3): Hᵀ M H, H = [I

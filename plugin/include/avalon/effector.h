@@ -44,7 +44,8 @@ struct EffectorOutput {
   Wrench wrench;
   /// Wrench about O in S applied with Bullet's own mass, as an ordinary impulse. Use it only for a
   /// force that acts through a contact (the seal's pressure holding the skirt on its seat), so
-  /// that the contact solver returns it in full; see docs/added_mass.md.
+  /// that the contact solver returns it in full; see docs/integration.md, "What Bullet holds, and
+  /// why".
   Wrench contact_wrench;
   std::vector<PointMass> point_masses;
 

@@ -1,5 +1,5 @@
 // Vehicle files (TOML): a vehicle's coefficients as data, so a vehicle from a paper is typed in,
-// not programmed. assets/vehicles/*.toml are examples; docs/vehicle_files.md is the reference.
+// not programmed. assets/vehicles/*.toml are examples; docs/vehicles.md is the reference.
 #pragma once
 
 #include <filesystem>

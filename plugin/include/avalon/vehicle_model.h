@@ -28,7 +28,8 @@ struct Hydrostatics {
 /// Which part of the translational added mass is folded into Bullet's own (scalar) mass.
 /// It changes only what contacts see (Bullet solves contacts with its mass); free motion uses the
 /// full 6×6 matrix whatever is chosen. Choose the axis along which the body meets things: heave
-/// for a vehicle that lands on a seat or the seabed (docs/added_mass.md).
+/// for a vehicle that lands on a seat or the seabed (docs/integration.md, "What Bullet holds, and
+/// why").
 enum class AddedMassAbsorption { kNone, kMinimum, kMean, kMaximum, kSurge, kSway, kHeave };
 
 struct AddedMass {

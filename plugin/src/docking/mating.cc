@@ -428,7 +428,7 @@ void SkirtHoldDown::Step(const EffectorContext& ctx, EffectorOutput* out) {
   // ΔP·A pushes the DSRV along the rim axis, onto the seat.
   const double force = monitor_.HoldDownForce();
   if (force > 0) out->contact_wrench.AddForceAt(force * rim_axis_S_, rim_center_S_);
-  // Rescuees in, the same mass of variable ballast water out (vehicle-data.md §3.1).
+  // Rescuees in, the same mass of variable ballast water out (docs/references.md §3.1).
   const double moved = monitor_.transferred_mass();
   if (moved > 0) {
     out->point_masses.push_back({moved, cabin_S_});

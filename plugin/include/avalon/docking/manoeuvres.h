@@ -1,4 +1,4 @@
-// Standard manoeuvres (vehicle-data.md §4; Fossen's MSS turncircle/zigzag definitions): each one
+// Standard manoeuvres (docs/references.md §4; Fossen's MSS turncircle/zigzag definitions): each one
 // builds its own Bullet world, puts the vehicle on a body at depth, runs it and reports figures.
 // Positions are NED from the point where the manoeuvre is executed; headings relative to the
 // heading at execution. Angles [rad], lengths [m], times [s] after execution.

@@ -1,6 +1,6 @@
 // Mating: the DSRV's skirt rim on a submarine's rescue-hatch seat, and the seal's physics.
 //
-// The phases follow the real procedure (vehicle-data.md §3.1):
+// The phases follow the real procedure (docs/references.md §3.1):
 //   FREE → CONTACT → SEATED → DEWATERING → SEALED → TRANSFER → FLOODING → RELEASED.
 // - CONTACT: the rim touches the seat (Bullet contact points between rim and seat shapes). The
 //   rim's approach speed along the seat normal just before contact is the landing speed; above
@@ -50,7 +50,7 @@ constexpr int kMatingPhaseCount = 8;
 std::string_view MatingPhaseName(MatingPhase phase);
 
 struct SkirtSettings {
-  /// Radius of the rim's sealing face [m]. ~53 in clear diameter (vehicle-data.md §3.1, low
+  /// Radius of the rim's sealing face [m]. ~53 in clear diameter (docs/references.md §3.1, low
   /// confidence) gives 0.675 m.
   double rim_radius = 0.675;
   /// Water the skirt holds when flooded [m^3] (a 1.35 m bore, about 0.85 m deep).

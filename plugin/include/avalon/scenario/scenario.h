@@ -40,7 +40,7 @@ enum class SubmarineMode {
 
 struct SubmarineSpec {
   SubmarineMode mode = SubmarineMode::kResting;
-  double length = 110.3;    ///< hull [m] (688 class, vehicle-data.md §3.3)
+  double length = 110.3;    ///< hull [m] (688 class, docs/references.md §3.3)
   double diameter = 10.06;  ///< hull [m] (688 class beam)
   /// Sail box, length/breadth/height [m], and its centre from O [m], S (tools/make_assets).
   Vector3 sail_size = Vector3(13.0, 2.6, 7.0);
@@ -61,7 +61,7 @@ struct DsrvSpec {
   Vector3 position_ned = Vector3(0, 0, 100);  ///< O at start [m]
   EulerAngles attitude;                       ///< at start [rad]
   Vector3 velocity = Vector3::Zero();         ///< at start, over ground [m/s], S
-  double hull_length = 15.0;                  ///< [m] (49 ft, vehicle-data.md §3.1)
+  double hull_length = 15.0;                  ///< [m] (49 ft, docs/references.md §3.1)
   double hull_diameter = 2.4;                 ///< [m] (8 ft)
   Vector3 hull_center = Vector3::Zero();      ///< capsule centre from O [m], S
   Vector3 rim_center = Vector3(0, 0, 1.8);    ///< centre of the rim face [m], S (features.toml)
