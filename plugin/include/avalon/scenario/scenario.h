@@ -32,9 +32,14 @@ struct SeatSpec {
   double radius = 0.85;  ///< seat face [m], > skirt rim radius
 };
 
+/// How the submarine moves (the file's `mode = "resting"` or `"moving"`).
+enum class SubmarineMode {
+  kResting,  ///< a static body on the seabed
+  kMoving,   ///< a kinematic body under SubmarineModel
+};
+
 struct SubmarineSpec {
-  /// "resting": a static body on the seabed; "moving": a kinematic body under SubmarineModel.
-  std::string mode = "resting";
+  SubmarineMode mode = SubmarineMode::kResting;
   /// The collision mesh (`mesh`, relative to the scenario file; empty: none) and where its axes
   /// point (`mesh_axes`, letters as in MeshImport::axes; Avalon's meshes are "FLU" with the
   /// origin at O). With a mesh and no [[submarine.seat]], the seats are the mesh's
@@ -42,16 +47,16 @@ struct SubmarineSpec {
   std::filesystem::path mesh;
   std::string mesh_axes = "FLU";
   std::filesystem::path features;
-  double length = 110.3;    ///< hull [m] (688 class, vehicle-data.md §3.3)
+  double length = 110.3;    ///< hull [m] (688 class, docs/references.md §3.3)
   double diameter = 10.06;  ///< hull [m] (688 class beam)
   /// Sail box, length/breadth/height [m], and its centre from O [m], S (tools/make_assets).
   Vector3 sail_size = Vector3(13.0, 2.6, 7.0);
   Vector3 sail_position = Vector3(20.5, 0, -7.6);
-  Vector3 position_ned = Vector3(0, 0, 0);  ///< O [m]; for "resting" the depth is set on the bed
+  Vector3 position_ned = Vector3(0, 0, 0);  ///< O [m]; when resting the depth is set on the bed
   EulerAngles attitude;                     ///< list φ, trim θ, heading ψ [rad]
-  SubmarineModelSettings model;             ///< for "moving"
-  double speed = 0;                         ///< initial u for "moving" [m/s]
-  double yaw_rate = 0;                      ///< initial r for "moving" [rad/s]
+  SubmarineModelSettings model;             ///< when moving
+  double speed = 0;                         ///< initial u when moving [m/s]
+  double yaw_rate = 0;                      ///< initial r when moving [rad/s]
   std::vector<SeatSpec> seats{SeatSpec{}};
 };
 
@@ -65,7 +70,7 @@ struct DsrvSpec {
   Vector3 position_ned = Vector3(0, 0, 100);  ///< O at start [m]
   EulerAngles attitude;                       ///< at start [rad]
   Vector3 velocity = Vector3::Zero();         ///< at start, over ground [m/s], S
-  double hull_length = 15.0;                  ///< [m] (49 ft, vehicle-data.md §3.1)
+  double hull_length = 15.0;                  ///< [m] (49 ft, docs/references.md §3.1)
   double hull_diameter = 2.4;                 ///< [m] (8 ft)
   Vector3 hull_center = Vector3::Zero();      ///< capsule centre from O [m], S
   Vector3 rim_center = Vector3(0, 0, 1.8);    ///< centre of the rim face [m], S (features.toml)
@@ -76,6 +81,10 @@ struct DsrvSpec {
   Vector3 ballast = Vector3(0, 0, 0.5);       ///< variable ballast passed to the submarine [m], S
   double friction = 0.6;
 };
+
+/// A mating command of the timeline (`action = "dewater"`, `"transfer"` or `"flood"`): the
+/// MatingMonitor request of the same name.
+enum class MatingAction { kDewater, kTransfer, kFlood };
 
 /// One entry of the timeline, applied at the first substep at or after `time`.
 struct TimelineEntry {
@@ -104,9 +113,9 @@ struct TimelineEntry {
   bool athwartships = false;
   std::string name;  ///< actuator for kThruster / kTrim
   double value = 0;
-  std::string action;                      ///< for kMating
-  Vector3 velocity_ned = Vector3::Zero();  ///< for kCurrent
-  double speed = 0, yaw_rate = 0;          ///< for kSubmarine
+  MatingAction action = MatingAction::kDewater;  ///< for kMating
+  Vector3 velocity_ned = Vector3::Zero();        ///< for kCurrent
+  double speed = 0, yaw_rate = 0;                ///< for kSubmarine
 };
 
 /// Pass/fail: every stated criterion must hold.
