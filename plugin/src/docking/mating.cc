@@ -491,7 +491,7 @@ void SkirtHoldDown::Step(const EffectorContext& ctx, EffectorOutput* out) {
     out->wrench.AddForceAt(-monitor_.water_density() * dry * g_S,
                            rim_center_S_ - 0.5 * depth * rim_axis_S_);
   }
-  // Rescuees in, the same mass of variable ballast water out (vehicle-data.md §3.1).
+  // Rescuees in, the same mass of variable ballast water out (docs/references.md §3.1).
   const double moved = monitor_.transferred_mass();
   if (moved > 0) {
     out->point_masses.push_back({moved, cabin_S_});
