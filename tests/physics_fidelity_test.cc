@@ -14,6 +14,7 @@
 
 #include "avalon/effector.h"
 #include "avalon/frames.h"
+#include "avalon/water.h"
 #include "support/models.h"
 #include "support/test_world.h"
 
@@ -210,34 +211,113 @@ TEST(OutsideForces, ASpringConstraintOscillatesWithTheAddedMass) {
   EXPECT_NEAR(period, expected, 0.01 * expected);
 }
 
-TEST(OutsideForces, ContactsKeepTheVelocityBulletSolvedFor) {
-  // Contacts are not re-mapped (docs/integration.md): a heavy sphere resting on a static floor
-  // stays on it, neither creeping in nor bouncing, and the floor carries its weight less buoyancy.
+TEST(OutsideForces, AContactCarriesTheNetWeightOfABodyWithItsAddedMass) {
+  // Contacts are re-mapped too (docs/integration.md): the floor under a heavy spheroid must carry
+  // its weight less buoyancy, (m − ρ∇) g. Solved with Bullet's mass alone, the contact would carry
+  // M_bt/M33 of it (here 0.91), since the action's velocity change per substep is set by M33.
   TestWorld world;
-  const double R = 0.5;
-  const VehicleModel model = SphereModel(R, 2.0, 0.47);
+  VehicleModel model = SpheroidModel(4.0, 1.0);
+  model.mass.mass *= 2;
+  model.mass.inertia *= 2;
+  const double R = 0.5;  // the collision sphere about O
   auto& action = world.AddVehicle(model, Vector3(0, 0, 50 - R - 0.002), {}, R);
+  ASSERT_GT(std::abs(action.mass_matrix()(2, 2) - action.body()->getMass()),
+            0.05 * action.mass_matrix()(2, 2))
+      << "the test must tell them apart";
   btBoxShape floor_shape(btVector3(10, 10, 1));
+  btRigidBody floor(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &floor_shape));
   btTransform floor_pose;
   floor_pose.setIdentity();
-  // z up: the floor's top face at NED depth 50 (world z = −50).
-  floor_pose.setOrigin(btVector3(0, 0, -51));
-  btRigidBody floor(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &floor_shape));
+  floor_pose.setOrigin(btVector3(0, 0, -51));  // z up: its top face at NED depth 50
   floor.setWorldTransform(floor_pose);
   world.world().addRigidBody(&floor);
-  world.Run(5.0, 1.0 / 240);
+  const double h = 1.0 / 240;
+  world.Run(5.0, h);
   const double depth_0 = action.state().position_ned.z();
-  world.Run(10.0, 1.0 / 240);
+  double impulse = 0;
+  const int steps = 2400;
+  for (int i = 0; i < steps; ++i) {
+    world.Run(h, h);
+    btDispatcher* dispatcher = world.world().getDispatcher();
+    for (int k = 0; k < dispatcher->getNumManifolds(); ++k) {
+      const btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(k);
+      for (int p = 0; p < m->getNumContacts(); ++p)
+        impulse += m->getContactPoint(p).m_appliedImpulse;
+    }
+  }
   world.world().removeRigidBody(&floor);
-  // Bullet's solver settles a resting contact to within its slop; 1 mm over 10 s, and no speed.
+  const double net_weight = (model.mass.mass - kRho * model.hydrostatics.displaced_volume) * 9.81;
+  // 1 %: the contact force averaged over 10 s at rest.
+  EXPECT_NEAR(impulse / (steps * h), net_weight, 0.01 * net_weight);
+  // At rest, within Bullet's slop: no creep into the floor over 10 s.
   EXPECT_NEAR(action.state().position_ned.z(), depth_0, 1e-3);
   EXPECT_NEAR(action.state().position_ned.z(), 50 - R, 0.02);
-  // The state holds the velocity the last substep gave, one substep of net weight, which the
-  // contact takes back in the next: (m − ρV) g dt / (m + m_a), no more.
-  const double m = model.mass.mass, m_a = model.added_mass.matrix(0, 0);
-  const double one_substep =
-      (m - kRho * model.hydrostatics.displaced_volume) * 9.81 / (m + m_a) / 240;
-  EXPECT_LT(action.state().Speed(), 1.01 * one_substep) << action.state().nu.transpose();
+}
+
+// Issue #13 defect 9: the Froude–Krylov force of an accelerating current.
+
+// Ramps the current north at a constant acceleration from a start time (a user's timeline).
+class CurrentRamp final : public btActionInterface {
+ public:
+  CurrentRamp(Water* water, double acceleration, double start)
+      : water_(water), acceleration_(acceleration), start_(start) {}
+  void updateAction(btCollisionWorld*, btScalar) override {
+    CurrentSettings current = water_->settings().current;
+    current.velocity_ned = Vector3(acceleration_ * std::max(0.0, water_->time() - start_), 0, 0);
+    water_->SetCurrent(current);
+  }
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  Water* water_;
+  double acceleration_, start_;
+};
+
+TEST(AcceleratingCurrent, CarriesANeutrallyBuoyantSphereWithTheWater) {
+  // (m + m_a) dv/dt = (ρ∇ + m_a) a_c with m = ρ∇: the sphere accelerates with the water exactly
+  // and never meets a relative flow, so its drag stays zero. Without the Froude–Krylov and
+  // added-mass force it would lag the water by its drag.
+  TestWorld world;
+  auto& action = world.AddVehicle(SphereModel(0.5, 1.0, 0.47), Vector3(0, 0, 50));
+  const double a = 0.05, start = 1.0;
+  CurrentRamp ramp(&world.water(), a, start);
+  world.world().addAction(&ramp);
+  world.Run(21.0, 1.0 / 60);
+  world.world().removeAction(&ramp);
+  const double u = a * (world.water().time() - start);
+  ASSERT_GT(u, 0.9);
+  // The sphere never meets a relative flow: rounding only, in both precisions (the velocity is
+  // kept in double). It has the speed of the water it last read, one substep of the ramp behind.
+  EXPECT_LT(action.state().nu_r.norm(), 1e-9);
+  EXPECT_NEAR(action.state().nu[kSurge], u - a / 60, 1e-9);
+}
+
+TEST(AcceleratingCurrent, PushesAHeavySphereWithTheDisplacedAndEntrainedWater) {
+  // Without drag, a sphere of relative density 3 in a current accelerating at a_c accelerates at
+  // (ρ∇ + m_a) a_c / (m + m_a) = (1 + ½) / (3 + ½) a_c (its weight is held by a vertical Bullet
+  // slider, which acts across the current only).
+  TestWorld world;
+  VehicleModel model = SphereModel(0.5, 3.0, 0.0);
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50));
+  btRigidBody* body = action.body();
+  const double a = 0.05, start = 1.0;
+  // Holding the depth: a plain upward force cancels the net weight (both meet M33).
+  const Vector3 up_W = -world.water().gravity_W().normalized();
+  const double net_weight = (model.mass.mass - kRho * model.hydrostatics.displaced_volume) *
+                            world.water().gravity_magnitude();
+  PlainPush hold(body, ToBullet(Vector3(net_weight * up_W)));
+  world.world().addAction(&hold);
+  CurrentRamp ramp(&world.water(), a, start);
+  world.world().addAction(&ramp);
+  const Vector3 p0 = action.state().position_ned;
+  world.Run(21.0, 1.0 / 60);
+  world.world().removeAction(&ramp);
+  world.world().removeAction(&hold);
+  const double expected = 1.5 / 3.5 * a * (world.water().time() - start);
+  // 1 %: one substep of lag at each end of the ramp.
+  EXPECT_NEAR(action.state().nu[kSurge], expected, 0.01 * expected);
+  // The hold kept its depth (1 mm: one substep of Bullet-mass position at the start).
+  EXPECT_NEAR(action.state().position_ned.z(), p0.z(), 1e-3);
 }
 
 }  // namespace

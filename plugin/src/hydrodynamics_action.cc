@@ -21,6 +21,7 @@ struct HydrodynamicsAction::Substep {
   internal::SubstepConstants constants;
   internal::SubstepLanes<double> lanes{};  ///< of the last reading and step
   internal::VelocityShadow shadow;
+  internal::CurrentMemory current;
 };
 
 namespace {
@@ -91,9 +92,9 @@ double HydrodynamicsAction::KineticEnergy() const {
   return internal::KineticEnergy(substep_->constants, state_.nu, state_.nu_r);
 }
 
-void HydrodynamicsAction::ReadState(const btCollisionWorld* world) {
+void HydrodynamicsAction::ReadState() {
   Substep& k = *substep_;
-  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, world, &k.lanes);
+  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, &k.lanes);
   internal::SetStateFromReading(k.lanes, water_, &state_);
 }
 
@@ -101,7 +102,7 @@ void HydrodynamicsAction::RefreshState() {
   if (diagnostics_pending_) wrenches();  // they belong to the velocity the last substep ended with
   // The body as it is now, velocity included: what was set by hand is not an outside impulse.
   substep_->shadow.valid = false;
-  ReadState(nullptr);  // mass and CG stay as the last substep (or the constructor) left them
+  ReadState();  // mass and CG stay as the last substep (or the constructor) left them
   UpdateHydrostatics();
 }
 
@@ -126,7 +127,7 @@ void HydrodynamicsAction::UpdateHydrostatics() {
   for (int i = 0; i < 3; ++i) c.r_b[i] = s.center_of_buoyancy[i];
 }
 
-void HydrodynamicsAction::updateAction(btCollisionWorld* world, btScalar bullet_dt) {
+void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const double dt = double(bullet_dt);
   if (!(dt > 0)) return;
   diagnostics_pending_ = false;  // superseded: this substep overwrites what they were made of
@@ -135,7 +136,7 @@ void HydrodynamicsAction::updateAction(btCollisionWorld* world, btScalar bullet_
   internal::SubstepConstants& c = k.constants;
   internal::SubstepLanes<double>& l = k.lanes;
   VehicleState& s = state_;
-  ReadState(world);
+  ReadState();
 
   // Effectors: actuators, ballast, payloads, the skirt (without any, the output stays empty).
   EffectorOutput& out = effector_output_;
@@ -167,6 +168,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld* world, btScalar bullet_
     l.tau[i] = out.wrench.force[i];
     l.tau[3 + i] = out.wrench.moment[i];
   }
+  internal::AddCurrentAcceleration(c, water_, dt, l.R_WS, l.current_W, l.position_ned[2],
+                                   &k.current, l.tau);
 
   // The step (internal/substep.h): hydrostatics, terms, cross-flow, Coriolis, the implicit solve.
   internal::Step(c, &l);

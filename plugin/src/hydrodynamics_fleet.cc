@@ -52,6 +52,7 @@ struct HydrodynamicsFleet::Impl {
     btRigidBody* body = nullptr;
     int saved_flags = 0;
     internal::VelocityShadow shadow;
+    internal::CurrentMemory current;
   };
   // What persists between substeps for four vehicles, in lanes: vehicle i is lane i % 4 of group
   // i / 4. The inputs are set by commands; ν_r and the current are the last substep's.
@@ -104,7 +105,7 @@ int HydrodynamicsFleet::Add(btRigidBody* body) {
   f.vehicles.push_back(v);
   // Before the first substep, the state is the body as it was given (the action's RefreshState).
   SubstepLanes<double> l{};
-  internal::ReadVehicle(*v.body, v.shadow, f.constants, water_, nullptr, &l);
+  internal::ReadVehicle(*v.body, v.shadow, f.constants, water_, &l);
   Impl::Group& g = f.group(index);
   const int lane = Impl::lane(index);
   for (int i = 0; i < kControlSlots; ++i) g.controls[i][lane] = 0;
@@ -180,7 +181,7 @@ VehicleState HydrodynamicsFleet::state(int vehicle) const {
   const Impl::Group& g = impl_->group(vehicle);
   const int lane = Impl::lane(vehicle);
   SubstepLanes<double> l{};
-  internal::ReadVehicle(*v.body, v.shadow, impl_->constants, water_, nullptr, &l);
+  internal::ReadVehicle(*v.body, v.shadow, impl_->constants, water_, &l);
   VehicleState s;
   internal::SetStateFromReading(l, water_, &s);
   // The velocity is the one the last substep ended with, as the action's state() has it.
@@ -215,7 +216,7 @@ void HydrodynamicsFleet::debugDraw(btIDebugDraw* drawer) {
   }
 }
 
-void HydrodynamicsFleet::updateAction(btCollisionWorld* world, btScalar bullet_dt) {
+void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const double dt = double(bullet_dt);
   if (!(dt > 0)) return;
   Impl& f = *impl_;
@@ -225,6 +226,7 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld* world, btScalar bullet_d
   const int count = int(f.vehicles.size());
   SubstepLanes<Pack4> l;
   internal::VelocityShadow::Reading readings[kLanes];
+  const std::uint64_t revision = water_.current_revision();
   for (int first = 0; first < count; first += kLanes) {
     Impl::Group& g = f.groups[size_t(first / kLanes)];
     // Gather four bodies into the lanes; a last, partial group repeats its last vehicle.
@@ -262,13 +264,29 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld* world, btScalar bullet_d
         one.v_W[i] = l.v_W[i][lane];
         one.w_W[i] = l.w_W[i][lane];
       }
-      internal::ResolveVelocity(*v.body, v.shadow, readings[lane], c, world, &one);
+      internal::ResolveVelocity(v.shadow, readings[lane], c, &one);
       for (int i = 0; i < 6; ++i) l.nu[i][lane] = one.nu[i];
     }
     // The current at each vehicle's depth.
     for (int lane = 0; lane < kLanes; ++lane) {
       const Vector3 current_W = R_WN * water_.CurrentNed(l.position_ned[2][lane]);
       for (int i = 0; i < 3; ++i) l.current_W[i][lane] = current_W[i];
+    }
+    // The water's acceleration, as the action meets it (AddCurrentAcceleration).
+    for (int lane = 0; lane < used; ++lane) {
+      internal::CurrentMemory& memory = f.vehicles[size_t(first + lane)].current;
+      if (memory.valid && memory.revision == revision) {  // still water: remember the reading
+        for (int i = 0; i < 3; ++i) memory.current_W[i] = l.current_W[i][lane];
+        memory.depth = l.position_ned[2][lane];
+        continue;
+      }
+      double R_WS[9], current_W[3], tau[6];
+      for (int i = 0; i < 9; ++i) R_WS[i] = l.R_WS[i][lane];
+      for (int i = 0; i < 3; ++i) current_W[i] = l.current_W[i][lane];
+      for (int i = 0; i < 6; ++i) tau[i] = l.tau[i][lane];
+      internal::AddCurrentAcceleration(c, water_, dt, R_WS, current_W, l.position_ned[2][lane],
+                                       &memory, tau);
+      for (int i = 0; i < 6; ++i) l.tau[i][lane] = tau[i];
     }
     f.kernels.step(c, &l);
     // Scatter: impulses to the bodies whose step was finite (as the action, leave the others and

@@ -47,6 +47,7 @@ void Water::SetCurrent(const CurrentSettings& current) {
   settings_.current = current;
   if (reseed) rng_.seed(current.variation.seed);
   if (!current.variation.enabled) variation_ned_.setZero();
+  ++current_revision_;
 }
 
 Vector3 Water::CurrentNed(double depth) const {
@@ -71,6 +72,7 @@ void Water::Advance(double dt) {
   time_ += dt;
   const CurrentVariation& v = settings_.current.variation;
   if (!v.enabled || !(dt > 0)) return;
+  ++current_revision_;
   // Exact discretisation of the Ornstein-Uhlenbeck process about zero (the variation is added to
   // the mean): δ' = e^{-dt/τ} δ + σ √(1 − e^{-2dt/τ}) n,  n ~ N(0, 1).
   const double decay = std::exp(-dt / v.time_constant);

@@ -34,7 +34,6 @@
 #include "avalon/vehicle_model.h"
 #include "avalon/vehicle_state.h"
 
-class btCollisionWorld;
 class btRigidBody;
 
 namespace avalon {
@@ -125,9 +124,9 @@ class HydrodynamicsAction : public btActionInterface {
  private:
   struct Substep;  // the compiled model and the substep's constants (hydrodynamics_action.cc)
   void AddEffectorImpl(std::unique_ptr<Effector> effector);
-  /// Reads the body into state_ (pose, ν, ν_r, current); the lanes keep the reading. With a
-  /// world, outside velocity changes are re-mapped through M, its contacts excepted.
-  void ReadState(const btCollisionWorld* world);
+  /// Reads the body into state_ (pose, ν, ν_r, current), outside velocity changes re-mapped
+  /// through M; the lanes keep the reading.
+  void ReadState();
   /// Submerged volume, wetted fraction and centre of buoyancy of state_ for the body pose.
   void UpdateHydrostatics();
 

@@ -72,8 +72,13 @@ class Water : public btActionInterface {
   /// Current at a world point [m/s], expressed in W.
   Vector3 Current_W(const Vector3& p_W) const { return ned_.R_WN() * CurrentNed(Depth(p_W)); }
 
-  /// Replaces the steady part of the current (e.g. from a scenario timeline).
+  /// Replaces the steady part of the current (e.g. from a scenario timeline). A change of the
+  /// current is an acceleration of the water: vehicles meet it with its Froude–Krylov and
+  /// added-mass force (ρ∇ + M_A)·Δu (docs/integration.md), a step change as an impulse.
   void SetCurrent(const CurrentSettings& current);
+  /// Counts the changes of the current field (SetCurrent, each step of the variation): while it
+  /// stays the same the water has not accelerated.
+  std::uint64_t current_revision() const { return current_revision_; }
   /// Advances the clock and the variation by dt [s].
   void Advance(double dt);
 
@@ -87,6 +92,7 @@ class Water : public btActionInterface {
   double gravity_magnitude_;
   NedFrame ned_;
   double time_ = 0;
+  std::uint64_t current_revision_ = 0;
   Vector3 variation_ned_ = Vector3::Zero();
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

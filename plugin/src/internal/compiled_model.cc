@@ -4,9 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include <BulletCollision/BroadphaseCollision/btDispatcher.h>
-#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "avalon/added_mass.h"
@@ -216,6 +215,8 @@ void CompiledModel::SetMassProperties(const PointMass* payloads, int count,
   // Exactly symmetric (the model is checked to 1e-6): the substep's trapezoidal step reads
   // M − ½dt C as the transpose of M + ½dt C (AssembleStep).
   M = (0.5 * (M + M.transpose())).eval();
+  const Matrix6 M_inverse = M.llt().solve(Matrix6::Identity());
+  for (int i = 0; i < 36; ++i) c->M_inverse[i] = M_inverse.data()[i];
   c->mass = m;
   Copy(r_g, c->r_g);
   Copy(I_o, c->I_o);
@@ -253,51 +254,10 @@ void BodyVelocity(const double* R_WS, const double* p_BoO_W, const double* v_W, 
   MultiplyTransposed3(R_WS, w_W, nu + 3);
 }
 
-// The change of the body's (origin's) velocity [m/s, rad/s], W, that the contact impulses of the
-// last solve made with Bullet's mass: Σ of each point's normal and friction impulses (Bullet's
-// solver applies +impulse·n to body 0 and −impulse·n to body 1).
-void ContactVelocityChange(const btCollisionWorld* world, const btRigidBody& body,
-                           const SubstepConstants& c, const double* R_WB, double* dv_W,
-                           double* dw_W) {
-  for (int i = 0; i < 3; ++i) dv_W[i] = dw_W[i] = 0;
-  if (world == nullptr) return;
-  const btDispatcher* dispatcher = world->getDispatcher();
-  const btVector3& origin = body.getCenterOfMassPosition();
-  btVector3 impulse_sum(0, 0, 0), moment_sum(0, 0, 0);
-  bool touched = false;
-  for (int i = 0, n = dispatcher->getNumManifolds(); i < n; ++i) {
-    const btPersistentManifold* m =
-        const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(i);
-    const bool is_0 = m->getBody0() == &body;
-    if (!is_0 && m->getBody1() != &body) continue;
-    for (int k = 0; k < m->getNumContacts(); ++k) {
-      const btManifoldPoint& pt = m->getContactPoint(k);
-      btVector3 impulse = pt.m_normalWorldOnB * pt.m_appliedImpulse +
-                          pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
-                          pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
-      if (!is_0) impulse = -impulse;
-      const btVector3 r = (is_0 ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB()) - origin;
-      impulse_sum += impulse;
-      moment_sum += r.cross(impulse);
-      touched = true;
-    }
-  }
-  if (!touched) return;
-  double moment_B[3],
-      moment_W[3] = {double(moment_sum[0]), double(moment_sum[1]), double(moment_sum[2])};
-  MultiplyTransposed3(R_WB, moment_W, moment_B);
-  for (int i = 0; i < 3; ++i) {
-    dv_W[i] = double(impulse_sum[i]) / c.bullet_mass;
-    moment_B[i] /= c.bullet_inertia_B[i];
-  }
-  Multiply3(R_WB, moment_B, dw_W);
-}
-
 }  // namespace
 
-void ResolveVelocity(const btRigidBody& body, const VelocityShadow& shadow,
-                     VelocityShadow::Reading reading, const SubstepConstants& c,
-                     const btCollisionWorld* world, SubstepLanes<double>* l) {
+void ResolveVelocity(const VelocityShadow& shadow, VelocityShadow::Reading reading,
+                     const SubstepConstants& c, SubstepLanes<double>* l) {
   using Reading = VelocityShadow::Reading;
   if (reading == Reading::kBullet) return;
   // The velocity the action left, in this substep's axes.
@@ -314,24 +274,16 @@ void ResolveVelocity(const btRigidBody& body, const VelocityShadow& shadow,
   }
   if (reading == Reading::kOutside) {
     // What others changed: Bullet's velocity now less what it held after the action's impulses.
-    double dv_W[3], dw_W[3], contact_v_W[3], contact_w_W[3];
+    double dv_W[3], dw_W[3];
     for (int i = 0; i < 3; ++i) {
       dv_W[i] = l->v_W[i] - double(shadow.stored_v_W[i]);
       dw_W[i] = l->w_W[i] - double(shadow.stored_w_W[i]);
     }
-    ContactVelocityChange(world, body, c, l->R_WB, contact_v_W, contact_w_W);
-    double contact_nu[6];
-    BodyVelocity(l->R_WS, l->p_BoO_W, contact_v_W, contact_w_W, contact_nu);
-    // The rest, as the generalised impulse Bullet gave it: J = M_bt Δ about the body origin, W.
-    double J_W[3], L_W[3], dw_B[3], remaining_w_W[3];
-    bool any = false;
-    for (int i = 0; i < 3; ++i) {
-      J_W[i] = c.bullet_mass * (dv_W[i] - contact_v_W[i]);
-      remaining_w_W[i] = dw_W[i] - contact_w_W[i];
-      any = any || J_W[i] != 0 || remaining_w_W[i] != 0;
-    }
-    if (any) {
-      MultiplyTransposed3(l->R_WB, remaining_w_W, dw_B);
+    // As the generalised impulse Bullet gave it: J = M_bt Δ about the body origin, W.
+    double J_W[3], L_W[3], dw_B[3];
+    for (int i = 0; i < 3; ++i) J_W[i] = c.bullet_mass * dv_W[i];
+    {
+      MultiplyTransposed3(l->R_WB, dw_W, dw_B);
       for (int i = 0; i < 3; ++i) dw_B[i] *= c.bullet_inertia_B[i];
       Multiply3(l->R_WB, dw_B, L_W);
       // About O: L_O = L_B − p_BoO × J; then in S, and Δν = M⁻¹ J.
@@ -340,22 +292,45 @@ void ResolveVelocity(const btRigidBody& body, const VelocityShadow& shadow,
       for (int i = 0; i < 3; ++i) L_O_W[i] = L_W[i] - p_x_J[i];
       MultiplyTransposed3(l->R_WS, J_W, J_S);
       MultiplyTransposed3(l->R_WS, L_O_W, J_S + 3);
-      SolveWithPivoting6(c.M, J_S, dnu);
+      for (int i = 0; i < 6; ++i) {
+        dnu[i] = 0;
+        for (int j = 0; j < 6; ++j) dnu[i] += c.M_inverse[i + 6 * j] * J_S[j];
+      }
       for (int i = 0; i < 6; ++i) nu[i] += dnu[i];
     }
-    for (int i = 0; i < 6; ++i) nu[i] += contact_nu[i];
   }
   for (int i = 0; i < 6; ++i) l->nu[i] = nu[i];
 }
 
 void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
-                 const Water& water, const btCollisionWorld* world, SubstepLanes<double>* l) {
+                 const Water& water, SubstepLanes<double>* l) {
   const VelocityShadow::Reading reading = ReadBody(body, shadow, l->R_WB, l->p_WB, l->v_W, l->w_W);
   ReadKinematics(c, l);
-  ResolveVelocity(body, shadow, reading, c, world, l);
+  ResolveVelocity(shadow, reading, c, l);
   const Vector3 current_W = water.ned().R_WN() * water.CurrentNed(l->position_ned[2]);
   for (int i = 0; i < 3; ++i) l->current_W[i] = current_W[i];
   RelativeVelocity(l);
+}
+
+void AddCurrentAcceleration(const SubstepConstants& c, const Water& water, double dt,
+                            const double* R_WS, const double* current_W, double depth,
+                            CurrentMemory* memory, double* tau) {
+  if (memory->valid && memory->revision != water.current_revision() && dt > 0) {
+    const Vector3 now_W = water.ned().R_WN() * water.CurrentNed(memory->depth);
+    double du_W[3], du_S[3], buoyancy_moment[3];
+    for (int i = 0; i < 3; ++i) du_W[i] = now_W[i] - memory->current_W[i];
+    MultiplyTransposed3(R_WS, du_W, du_S);
+    Cross(c.r_b, du_S, buoyancy_moment);
+    for (int i = 0; i < 6; ++i) {
+      double J = c.M_A[i] * du_S[0] + c.M_A[i + 6] * du_S[1] + c.M_A[i + 12] * du_S[2];
+      J += c.buoyant_mass * (i < 3 ? du_S[i] : buoyancy_moment[i - 3]);
+      tau[i] += J / dt;
+    }
+  }
+  for (int i = 0; i < 3; ++i) memory->current_W[i] = current_W[i];
+  memory->depth = depth;
+  memory->revision = water.current_revision();
+  memory->valid = true;
 }
 
 void SetStateFromReading(const SubstepLanes<double>& l, const Water& water, VehicleState* s) {

@@ -4,10 +4,10 @@
 // Frames as in substep.h: W world, B Bullet body (origin at the nominal CG), S SNAME about O.
 #pragma once
 
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
-#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <LinearMath/btVector3.h>
 
@@ -104,13 +104,29 @@ struct VelocityShadow {
 /// and l->nu from Bullet's velocity. kOwn: the shadow's. kOutside: the shadow's, plus the changes
 /// others made, re-mapped through M = M_RB + M_A (issue #13 item 3, docs/integration.md): a
 /// change Δ that Bullet made with its diagonal mass M_bt is the generalised impulse J = M_bt Δ
-/// (about the body origin, W), which moves the vehicle by M⁻¹ J (about O, S). Contacts are the
-/// exception: the part of Δ their impulses made (in `world`'s manifolds; none if world is null)
-/// is kept as Bullet made it, since it is the outcome of a non-penetration constraint solved with
-/// Bullet's mass. Not in the per-substep path of a body nobody else touches.
-void ResolveVelocity(const btRigidBody& body, const VelocityShadow& shadow,
-                     VelocityShadow::Reading reading, const SubstepConstants& c,
-                     const btCollisionWorld* world, SubstepLanes<double>* l);
+/// (about the body origin, W), which moves the vehicle by M⁻¹ J (about O, S). This holds for
+/// every change: a user's force or impulse, a joint, a spring, and contacts, whose impulses then
+/// converge over the following substeps to what the full mass needs (docs/integration.md).
+void ResolveVelocity(const VelocityShadow& shadow, VelocityShadow::Reading reading,
+                     const SubstepConstants& c, SubstepLanes<double>* l);
+
+/// The current a vehicle's last substep read, to tell when the water has accelerated.
+struct CurrentMemory {
+  double current_W[3] = {};  ///< at O, W
+  double depth = 0;          ///< of O [m]
+  std::uint64_t revision = 0;
+  bool valid = false;
+};
+
+/// Adds to tau (S, about O) the force (ρ∇ + M_A)·a_c of the water's acceleration over the last
+/// substep (issue #13 item 9): the pressure gradient that accelerates the water accelerates the
+/// displaced volume (Froude–Krylov, ρ∇ at the centre of buoyancy), and the entrained water's
+/// momentum M_A Δu comes with it. Δu = u(now, z_prev) − u(then, z_prev) is the change at the depth
+/// O was at, so moving through a sheared profile is not taken for an acceleration of the water.
+/// Nothing to do while water.current_revision() is unchanged. Then remembers the current read now.
+void AddCurrentAcceleration(const SubstepConstants& c, const Water& water, double dt,
+                            const double* R_WS, const double* current_W, double depth,
+                            CurrentMemory* memory, double* tau);
 
 /// Reads a body for a substep: R_WB column-major, the origin's position, and its velocity
 /// through the shadow [m, m/s, rad/s], W.
@@ -118,10 +134,9 @@ VelocityShadow::Reading ReadBody(const btRigidBody& body, const VelocityShadow& 
                                  double* R_WB, double* p_WB, double* v_W, double* w_W);
 
 /// One vehicle's reading for a substep (the action's, and the fleet's state()): the body through
-/// the shadow, ReadKinematics, ResolveVelocity (with `world`'s contacts), the current at O's depth
-/// and RelativeVelocity.
+/// the shadow, ReadKinematics, ResolveVelocity, the current at O's depth and RelativeVelocity.
 void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
-                 const Water& water, const btCollisionWorld* world, SubstepLanes<double>* l);
+                 const Water& water, SubstepLanes<double>* l);
 /// Sets the clock, pose, velocities and current of *s from a reading.
 void SetStateFromReading(const SubstepLanes<double>& l, const Water& water, VehicleState* s);
 

@@ -58,8 +58,9 @@ struct SubstepConstants {
   double p_BoO_B[3] = {};  ///< O in B
   double gravity_W[3] = {};
   // Mass and hydrostatics (dry mass plus payloads, submerged part of the hull).
-  double M[36] = {};    ///< M_RB + M_A about O, S, exactly symmetric
-  double M_A[36] = {};  ///< about O, S
+  double M[36] = {};          ///< M_RB + M_A about O, S, exactly symmetric
+  double M_A[36] = {};        ///< about O, S
+  double M_inverse[36] = {};  ///< M⁻¹, for velocity changes made outside the action
   bool added_mass_coriolis = true;
   // The Coriolis matrices are written with the isotropic parts split off (AddRigidBodyCoriolis,
   // AddAddedMassCoriolis): ā the median of M_A's translational diagonal, ā_r of its rotational.
