@@ -168,8 +168,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     l.tau[i] = out.wrench.force[i];
     l.tau[3 + i] = out.wrench.moment[i];
   }
-  internal::AddCurrentAcceleration(c, water_, dt, l.R_WS, l.current_W, l.position_ned[2],
-                                   &k.current, l.tau);
+  internal::MeetCurrentAcceleration(c, water_, dt, l.R_WS, l.current_W, l.position_ned[2],
+                                    &k.current, l.tau);
 
   // The step (internal/substep.h): hydrostatics, terms, cross-flow, Coriolis, the implicit solve.
   internal::Step(c, &l);
@@ -234,8 +234,8 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
     const Vector6 explicit_terms =
         damping_scale_ * Eigen::Map<const Vector6>(sums + internal::kTermSumExplicit);
     Matrix6 C_RB = Matrix6::Zero();
-    internal::AddRigidBodyCoriolis(1.0, c.mass, c.r_g, c.I_o_coriolis, nu_r_start_.data() + 3,
-                                   C_RB.data());
+    internal::AddRigidBodyCoriolis(1.0, c.mass, c.mass, c.r_g, c.I_o_coriolis,
+                                   nu_r_start_.data() + 3, C_RB.data());
     Matrix6 C_A = Matrix6::Zero();
     if (c.added_mass_coriolis) {
       internal::AddAddedMassCoriolis(1.0, c.M_A_coriolis, c.added_mass_isotropic,

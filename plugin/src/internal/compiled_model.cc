@@ -305,7 +305,7 @@ void ResolveVelocity(const VelocityShadow& shadow, VelocityShadow::Reading readi
 void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
                  const Water& water, SubstepLanes<double>* l) {
   const VelocityShadow::Reading reading = ReadBody(body, shadow, l->R_WB, l->p_WB, l->v_W, l->w_W);
-  ReadKinematics(c, l);
+  ReadKinematics(c, l, !(reading == VelocityShadow::Reading::kOwn && shadow.has_nu_r));
   ResolveVelocity(shadow, reading, c, l);
   const Vector3 current_W = water.ned().R_WN() * water.CurrentNed(l->position_ned[2]);
   for (int i = 0; i < 3; ++i) l->current_W[i] = current_W[i];

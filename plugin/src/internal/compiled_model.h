@@ -15,6 +15,7 @@
 #include "avalon/types.h"
 #include "avalon/vehicle_model.h"
 #include "avalon/vehicle_state.h"
+#include "avalon/water.h"
 #include "internal/substep.h"
 
 namespace avalon {
@@ -127,6 +128,17 @@ struct CurrentMemory {
 void AddCurrentAcceleration(const SubstepConstants& c, const Water& water, double dt,
                             const double* R_WS, const double* current_W, double depth,
                             CurrentMemory* memory, double* tau);
+/// AddCurrentAcceleration, with the still-water case inline: only the reading is remembered.
+inline void MeetCurrentAcceleration(const SubstepConstants& c, const Water& water, double dt,
+                                    const double* R_WS, const double* current_W, double depth,
+                                    CurrentMemory* memory, double* tau) {
+  if (memory->valid && memory->revision == water.current_revision()) {
+    for (int i = 0; i < 3; ++i) memory->current_W[i] = current_W[i];
+    memory->depth = depth;
+    return;
+  }
+  AddCurrentAcceleration(c, water, dt, R_WS, current_W, depth, memory, tau);
+}
 
 /// Reads a body for a substep: R_WB column-major, the origin's position, and its velocity
 /// through the shadow [m, m/s, rad/s], W.

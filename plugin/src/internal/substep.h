@@ -158,11 +158,13 @@ void AddSkew(K k, const T* a, int row, int col, T* A) {
 /// is the same for any ī, but a linearly implicit step multiplies C_RB(ν) by another velocity ν⁺,
 /// and −S(ī ω) ν⁺ would be a spurious moment ī ν⁺ × ω. With ī the median of the diagonal, an
 /// isotropic (or, about its axis, an axisymmetric) inertia gives exactly no gyroscopic moment.
+///
+/// linear_mass is m, or m + ā when the step folds C_A's isotropic block ā S(ω) into this one.
 template <class T>
-void AddRigidBodyCoriolis(double k, double m, const double* r_g, const double* I_aniso, const T* w,
-                          T* A) {
+void AddRigidBodyCoriolis(double k, double m, double linear_mass, const double* r_g,
+                          const double* I_aniso, const T* w, T* A) {
   const double k_m = k * m;
-  AddSkew(k_m, w, 0, 0, A);
+  AddSkew(k * linear_mass, w, 0, 0, A);
   const T w_dot_r = w[0] * r_g[0] + w[1] * r_g[1] + w[2] * r_g[2];
   for (int j = 0; j < 3; ++j) {
     for (int i = 0; i < 3; ++i) {
@@ -194,7 +196,7 @@ void AddAddedMassCoriolis(double k, const double* M_A_coriolis, double isotropic
     a[i] = M_A_coriolis[i] * nu_r[0];
     for (int j = 1; j < 6; ++j) a[i] += M_A_coriolis[i + 6 * j] * nu_r[j];
   }
-  AddSkew(k * isotropic, nu_r + 3, 0, 0, A);
+  if (isotropic != 0) AddSkew(k * isotropic, nu_r + 3, 0, 0, A);
   AddSkew(-k, a, 0, 3, A);
   AddSkew(-k, a, 3, 0, A);
   AddSkew(-k, a + 3, 3, 3, A);
@@ -339,8 +341,9 @@ void RotateByAngularVelocity(const T* w, double dt, const T* x, T* y) {
 }
 
 /// R_WS, O's position in W and NED, and ν (over ground, S) from the body's pose and velocity.
+/// Without `velocity`, ν is left to the caller (the action's body-frame shadow).
 template <class T>
-void ReadKinematics(const SubstepConstants& c, SubstepLanes<T>* l) {
+void ReadKinematics(const SubstepConstants& c, SubstepLanes<T>* l, bool velocity = true) {
   if (c.body_axes_are_sname) {
     for (int i = 0; i < 9; ++i) l->R_WS[i] = l->R_WB[i];
   } else {
@@ -353,6 +356,7 @@ void ReadKinematics(const SubstepConstants& c, SubstepLanes<T>* l) {
     from_origin[i] = l->p_WoO_W[i] - c.ned_origin_W[i];
   }
   MultiplyTransposed3(c.R_WN, from_origin, l->position_ned);
+  if (!velocity) return;
   T w_x_p[3], v_O_W[3];
   Cross(l->w_W, l->p_BoO_W, w_x_p);
   for (int i = 0; i < 3; ++i) v_O_W[i] = l->v_W[i] + w_x_p[i];
@@ -397,10 +401,10 @@ void AssembleStep(const SubstepConstants& c, const SubstepLanes<T>& l, T* work, 
   // (M − ½dt C) ν_r costs what M ν_r did.
   const T* nu_r = l.nu_r;
   for (int i = 0; i < 36; ++i) work[i] = Splat<T>(c.M[i]);
-  AddRigidBodyCoriolis(0.5 * dt, c.mass, c.r_g, c.I_o_coriolis, nu_r + 3, work);
-  if (c.added_mass_coriolis) {
-    AddAddedMassCoriolis(0.5 * dt, c.M_A_coriolis, c.added_mass_isotropic, nu_r, work);
-  }
+  // C_A's isotropic block ā S(ω) goes in with C_RB's m S(ω).
+  const double linear_mass = c.added_mass_coriolis ? c.mass + c.added_mass_isotropic : c.mass;
+  AddRigidBodyCoriolis(0.5 * dt, c.mass, linear_mass, c.r_g, c.I_o_coriolis, nu_r + 3, work);
+  if (c.added_mass_coriolis) AddAddedMassCoriolis(0.5 * dt, c.M_A_coriolis, 0.0, nu_r, work);
   for (int i = 0; i < 6; ++i) {
     T W_t_nu = work[6 * i] * nu_r[0];
     for (int j = 1; j < 6; ++j) W_t_nu += work[j + 6 * i] * nu_r[j];
