@@ -254,6 +254,17 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     for (int lane = 0; lane < kLanes; ++lane) {
       if (readings[lane] == internal::VelocityShadow::Reading::kBullet) continue;
       const Impl::Vehicle& v = f.vehicles[size_t(first + (lane < used ? lane : used - 1))];
+      const internal::VelocityShadow& shadow = v.shadow;
+      if (readings[lane] == internal::VelocityShadow::Reading::kOwn && shadow.has_nu_r) {
+        // ResolveVelocity's kOwn case, straight into the lanes: ν_r⁺ plus the current in S.
+        for (int i = 0; i < 3; ++i) {
+          l.nu[i][lane] = shadow.nu_r[i] + (l.R_WS[3 * i][lane] * shadow.current_W[0] +
+                                            l.R_WS[3 * i + 1][lane] * shadow.current_W[1] +
+                                            l.R_WS[3 * i + 2][lane] * shadow.current_W[2]);
+          l.nu[3 + i][lane] = shadow.nu_r[3 + i];
+        }
+        continue;
+      }
       SubstepLanes<double> one;
       for (int i = 0; i < 9; ++i) {
         one.R_WB[i] = l.R_WB[i][lane];
