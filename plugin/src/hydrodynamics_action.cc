@@ -23,6 +23,7 @@ struct HydrodynamicsAction::Substep {
   internal::SubstepConstants constants;
   internal::SubstepLanes<double> lanes{};  ///< of the last reading and step
   internal::VelocityShadow shadow;
+  internal::CurrentMemory current;
 };
 
 namespace {
@@ -125,9 +126,9 @@ double HydrodynamicsAction::KineticEnergy() const {
   return internal::KineticEnergy(substep_->constants, state_.nu, state_.nu_r);
 }
 
-void HydrodynamicsAction::ReadState(const btCollisionWorld* world) {
+void HydrodynamicsAction::ReadState() {
   Substep& k = *substep_;
-  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, world, &k.lanes);
+  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, &k.lanes);
   internal::SetStateFromReading(k.lanes, water_, &state_);
 }
 
@@ -138,7 +139,7 @@ void HydrodynamicsAction::RefreshState() {
   if (diagnostics_pending_) wrenches();  // they belong to the velocity the last substep ended with
   // The body as it is now, velocity included: what was set by hand is not an outside impulse.
   substep_->shadow.valid = false;
-  ReadState(nullptr);  // mass and CG stay as the last substep (or the constructor) left them
+  ReadState();  // mass and CG stay as the last substep (or the constructor) left them
   UpdateHydrostatics();
 }
 
@@ -163,7 +164,7 @@ void HydrodynamicsAction::UpdateHydrostatics() {
   for (int i = 0; i < 3; ++i) c.r_b[i] = s.center_of_buoyancy[i];
 }
 
-void HydrodynamicsAction::updateAction(btCollisionWorld* world, btScalar bullet_dt) {
+void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const double dt = double(bullet_dt);
   if (!(dt > 0) || body_ == nullptr) return;
   diagnostics_pending_ = false;  // superseded: this substep overwrites what they were made of
@@ -172,7 +173,7 @@ void HydrodynamicsAction::updateAction(btCollisionWorld* world, btScalar bullet_
   internal::SubstepConstants& c = k.constants;
   internal::SubstepLanes<double>& l = k.lanes;
   VehicleState& s = state_;
-  ReadState(world);
+  ReadState();
 
   // Effectors: actuators, ballast, payloads, the skirt (without any, the output stays empty).
   EffectorOutput& out = effector_output_;
@@ -221,6 +222,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld* world, btScalar bullet_
     l.tau[i] = out.wrench.force[i];
     l.tau[3 + i] = out.wrench.moment[i];
   }
+  internal::MeetCurrentAcceleration(c, water_, dt, l.R_WS, l.current_W, l.position_ned[2],
+                                    &k.current, l.tau);
 
   // The step (internal/substep.h): hydrostatics, terms, cross-flow, Coriolis, the implicit solve.
   internal::Step(c, &l);
@@ -289,8 +292,8 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
     const Vector6 explicit_terms =
         damping_scale_ * Eigen::Map<const Vector6>(sums + internal::kTermSumExplicit);
     Matrix6 C_RB = Matrix6::Zero();
-    internal::AddRigidBodyCoriolis(1.0, c.mass, c.r_g, c.I_o_coriolis, nu_r_start_.data() + 3,
-                                   C_RB.data());
+    internal::AddRigidBodyCoriolis(1.0, c.mass, c.mass, c.r_g, c.I_o_coriolis,
+                                   nu_r_start_.data() + 3, C_RB.data());
     Matrix6 C_A = Matrix6::Zero();
     if (c.added_mass_coriolis) {
       internal::AddAddedMassCoriolis(1.0, c.M_A_coriolis, c.added_mass_isotropic,
