@@ -50,7 +50,9 @@ if(AVALON_BUILD_TESTS)
     readme_example_test.cc
     substep_test.cc
     vehicle_file_test.cc
-    water_test.cc)
+    water_test.cc
+    # bullet_range_test.cc also reads scenario files (avalon::docking).
+    LIBS avalon::docking)
   # substep_test.cc checks an internal header (plugin/src/internal/).
   target_include_directories(avalon_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
   target_compile_options(avalon_core_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
