@@ -14,6 +14,7 @@ import argparse
 import collections
 import csv
 import json
+import os
 import sys
 
 import matplotlib
@@ -83,7 +84,17 @@ def main():
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
     fig.tight_layout()
-    fig.savefig(args.out)
+    # Under a temporary name, renamed when complete: the final name holds a whole PNG or nothing.
+    folder, name = os.path.split(args.out)
+    stem, ext = os.path.splitext(name)
+    partial = os.path.join(folder, "." + stem + ".partial" + ext)
+    try:
+        fig.savefig(partial, format="png")
+        os.replace(partial, args.out)
+    except BaseException:
+        if os.path.exists(partial):
+            os.remove(partial)
+        raise
 
     # Where each point landed in the saved image (pixels from the top left).
     fig.canvas.draw()
@@ -92,8 +103,10 @@ def main():
     for (x, y), c in classes.items():
         px, py = ax.transData.transform((x, y))
         points.append({"x": x, "y": y, "class": c, "px": float(px), "py": float(height - py)})
-    with open(args.out + ".json", "w") as f:
+    partial = os.path.join(folder, "." + name + ".partial.json")
+    with open(partial, "w") as f:
         json.dump({"x": args.x, "y": args.y, "colours": colours, "points": points}, f, indent=1)
+    os.replace(partial, args.out + ".json")
 
 
 if __name__ == "__main__":

@@ -133,11 +133,23 @@ def phase_legend(fig, spans):
 
 
 def save(fig, path, panels, spans):
-    fig.savefig(path, dpi=100, metadata={
-        "avalon:panels": ";".join(panels),
-        "avalon:phases": json.dumps([[n, s, e] for n, s, e in spans if n in PHASE_COLOURS]),
-    })
-    plt.close(fig)
+    # Written under a temporary name beside the final one and renamed when complete, as every
+    # output of Avalon is (demo/output/safe_output.h): the final name holds a whole PNG or nothing.
+    folder, name = os.path.split(path)
+    stem, ext = os.path.splitext(name)
+    partial = os.path.join(folder, "." + stem + ".partial" + ext)
+    try:
+        fig.savefig(partial, dpi=100, format="png", metadata={
+            "avalon:panels": ";".join(panels),
+            "avalon:phases": json.dumps([[n, s, e] for n, s, e in spans if n in PHASE_COLOURS]),
+        })
+        os.replace(partial, path)
+    except BaseException:
+        if os.path.exists(partial):
+            os.remove(partial)
+        raise
+    finally:
+        plt.close(fig)
     print(path)
 
 

@@ -60,6 +60,11 @@ class PlotsOfARun(unittest.TestCase):
         for name in EXPECTED_PANELS:
             self.assertIn(os.path.join(self.out, name), self.run_result.stderr)
 
+    def test_no_partial_file_is_left_beside_the_plots(self):
+        # Each PNG is written under a temporary name and renamed when complete.
+        left = [n for n in os.listdir(self.out) if ".partial" in n]
+        self.assertEqual(left, [])
+
     def test_pngs_are_non_empty_pictures_with_the_expected_panels(self):
         for name, panels in EXPECTED_PANELS.items():
             path = os.path.join(self.out, name)
