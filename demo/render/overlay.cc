@@ -62,14 +62,20 @@ void Chart(const char* label, const StripChart& chart, const char* unit) {
                    hi + pad, ImVec2(ImGui::GetFontSize() * 16.0f, ImGui::GetFontSize() * 3.5f));
 }
 
-void DrawInstruments(const InstrumentPanel& p, float scale, float top) {
+// A fixed, undecorated, translucent panel at the top-left corner, below `top` [px]; every panel
+// of the overlay is one (ImGui::End() follows it whatever it returns).
+bool BeginCornerPanel(const char* name, float scale, float top) {
   ImGui::SetNextWindowPos(ImVec2(10 * scale, top + 10 * scale), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.55f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                  ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
                                  ImGuiWindowFlags_NoMove;
-  if (ImGui::Begin("Instruments", nullptr, flags)) {
+  return ImGui::Begin(name, nullptr, flags);
+}
+
+void DrawInstruments(const InstrumentPanel& p, float scale, float top) {
+  if (BeginCornerPanel("Instruments", scale, top)) {
     ImGui::TextColored(ImVec4(0.6f, 0.9f, 1.0f, 1), "DSRV");
     ImGui::SameLine();
     ImGui::TextColored(kOff, "t %.1f s   x%.2f real time%s", p.sim_time, p.real_time_factor,
@@ -131,13 +137,7 @@ void DrawInstruments(const InstrumentPanel& p, float scale, float top) {
 
 // The instructor station: each remote entity's Entity State fields, nothing DIS did not send.
 void DrawInstructorStation(const InstrumentPanel& p, float scale, float top) {
-  ImGui::SetNextWindowPos(ImVec2(10 * scale, top + 10 * scale), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.55f);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                 ImGuiWindowFlags_NoSavedSettings |
-                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
-                                 ImGuiWindowFlags_NoMove;
-  if (ImGui::Begin("Instructor station", nullptr, flags)) {
+  if (BeginCornerPanel("Instructor station", scale, top)) {
     ImGui::TextColored(ImVec4(0.6f, 0.9f, 1.0f, 1), "INSTRUCTOR STATION");
     ImGui::SameLine();
     ImGui::TextColored(kOff, "t %.1f s   %zu remote", p.sim_time, p.remote_entities.size());
