@@ -14,6 +14,7 @@
 
 #include "avalon/effector.h"
 #include "avalon/frames.h"
+#include "avalon/hull.h"
 #include "avalon/water.h"
 #include "support/models.h"
 #include "support/test_world.h"
@@ -318,6 +319,101 @@ TEST(AcceleratingCurrent, PushesAHeavySphereWithTheDisplacedAndEntrainedWater) {
   EXPECT_NEAR(action.state().nu[kSurge], expected, 0.01 * expected);
   // The hold kept its depth (1 mm: one substep of Bullet-mass position at the start).
   EXPECT_NEAR(action.state().position_ned.z(), p0.z(), 1e-3);
+}
+
+// Issue #13 defect 8: added mass through the surface. The added mass is the deep value times the
+// submerged fraction f of the hull (docs/integration.md): none in air, continuous through the
+// surface. A sphere of radius R, relative density s, held at rest with its centre at depth d
+// accelerates downward at (m − ρ∇f) g / (m + f m_a), f the spherical cap's fraction of the volume.
+double SphereSubmergedFraction(double depth, double radius) {
+  const double h = std::clamp(depth + radius, 0.0, 2.0 * radius);  // the cap's height
+  return h * h * (3 * radius - h) / (4 * radius * radius * radius);
+}
+
+TEST(AddedMassThroughTheSurface, ASphereDroppedInAirFallsAtG) {
+  // Before issue #13 item 8 it kept M_A and C_A in air and fell at 1.1 / 1.6 g = 0.69 g.
+  const double R = 0.5;
+  const VehicleModel model = SphereModel(R, 1.1, 0.47);
+  TestWorld world;
+  auto& action = world.AddVehicle(model, Vector3(0, 0, -20));  // centre 20 m above the surface
+  action.SetHull(std::make_unique<SphereHull>(R, Vector3::Zero()));
+  EXPECT_EQ(action.state().wetted_fraction, 0.0);
+  // Bullet holds the dry mass: no added mass is left for a contact in air either.
+  EXPECT_NEAR(1.0 / double(action.body()->getInvMass()), model.mass.mass,
+              (kSinglePrecision ? 1e-6 : 1e-12) * model.mass.mass);
+  const double T = 1.0;
+  world.Run(T, 1.0 / 240);
+  const double g = world.water().gravity_magnitude();
+  EXPECT_NEAR(action.state().nu[kHeave], g * T, 1e-3 * g * T);
+  EXPECT_NEAR(action.mass_matrix()(kHeave, kHeave), model.mass.mass, 1e-9 * model.mass.mass);
+  EXPECT_LT(action.state().depth, -10);  // still in the air
+}
+
+TEST(AddedMassThroughTheSurface, TheAccelerationIsContinuousThroughTheSurface) {
+  const double R = 0.5, dt = 1.0 / 240;
+  const VehicleModel model = SphereModel(R, 1.1, 0.47);
+  const double m = model.mass.mass, V = model.hydrostatics.displaced_volume;
+  const double m_a = model.added_mass.matrix(0, 0);
+  double g = 0, previous = 0, largest_jump = 0;
+  const double step = 0.01;
+  for (int i = 0; i <= 140; ++i) {
+    const double depth = -0.7 + step * i;
+    TestWorld world;
+    g = world.water().gravity_magnitude();
+    auto& action = world.AddVehicle(model, Vector3(0, 0, depth));
+    action.SetHull(std::make_unique<SphereHull>(R, Vector3::Zero()));
+    world.Run(dt, dt);  // one substep from rest: no drag, no Coriolis, only weight and buoyancy
+    const double a = action.state().nu[kHeave] / dt;
+    const double f = SphereSubmergedFraction(depth, R);
+    const double expected = (m - kRho * V * f) * g / (m + f * m_a);
+    // The action's state is the double solve; single precision only rounds the depth Bullet holds
+    // (1e-7 m), which moves f by less than 1e-6.
+    EXPECT_NEAR(a, expected, (kSinglePrecision ? 1e-5 : 1e-9) * g) << "depth " << depth;
+    if (i > 0) largest_jump = std::max(largest_jump, std::abs(a - previous));
+    previous = a;
+  }
+  // Continuous: between samples 1 cm apart it moves by at most |da/dd| · 1 cm. |da/dd| peaks at
+  // mid-depth at about 3.3 g/m for this sphere (the derivative of the expression above, with
+  // df/dd ≤ 3/(4R)), so no jump exceeds 0.05 g; the whole change is 1.3 g.
+  EXPECT_LT(largest_jump, 0.05 * g);
+}
+
+TEST(AddedMassThroughTheSurface, ALightSphereBobbingThroughTheSurfaceNeverGainsEnergy) {
+  // Released deep, a drag-free sphere of relative density 0.5 rises, leaves the water and falls
+  // back, again and again. Its energy, kinetic (½ ν_rᵀ M(f) ν_r) plus the potentials of weight and
+  // buoyancy, has no source: leaving, the body keeps its velocity (the water left behind keeps its
+  // momentum); entering, body and newly entrained water share the momentum. Keeping the momentum
+  // when leaving would double the kinetic energy at each exit (m_a = m).
+  const double R = 0.5, depth0 = 1.5;
+  const VehicleModel model = SphereModel(R, 0.5, 0.0);
+  const double m = model.mass.mass, V = model.hydrostatics.displaced_volume;
+  TestWorld world;
+  const double g = world.water().gravity_magnitude();
+  auto& action = world.AddVehicle(model, Vector3(0, 0, depth0));
+  action.SetHull(std::make_unique<SphereHull>(R, Vector3::Zero()));
+  // U(d) = −m g d + ρ g ∫ V_sub: ∫₀ʰ π s²(3R − s)/3 ds = π(R h³/3 − h⁴/12) for the cap height
+  // h ≤ 2R, then V per metre.
+  auto energy = [&](const VehicleState& s) {
+    const double h = s.depth + R;
+    const double cap = std::clamp(h, 0.0, 2 * R);
+    double integral = kPi * (R * cap * cap * cap / 3 - cap * cap * cap * cap / 12);
+    if (h > 2 * R) integral += V * (h - 2 * R);
+    return action.KineticEnergy() - m * g * s.depth + kRho * g * integral;
+  };
+  const double e0 = energy(action.state());
+  const double reservoir = (kRho * V - m) * g * depth0;  // what the rise to the surface releases
+  double e_max = e0, highest = depth0;
+  for (int i = 0; i < 20 * 240; ++i) {
+    world.Run(1.0 / 240, 1.0 / 240);
+    e_max = std::max(e_max, energy(action.state()));
+    highest = std::min(highest, action.state().depth);
+  }
+  ASSERT_LT(highest, -R);  // it did leave the water completely
+  // The step is symplectic Euler in position (Bullet moves the body, then the action sets its
+  // velocity), whose energy oscillates by O(dt) without drifting: 1 % of the reservoir bounds it.
+  EXPECT_LT(e_max - e0, 0.01 * reservoir);
+  // Each entry gives up energy to the newly entrained water: the bobbing decays.
+  EXPECT_LT(energy(action.state()), e0 - 0.1 * reservoir);
 }
 
 }  // namespace

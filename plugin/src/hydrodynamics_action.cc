@@ -141,6 +141,7 @@ void HydrodynamicsAction::RefreshState() {
   substep_->shadow.valid = false;
   ReadState();  // mass and CG stay as the last substep (or the constructor) left them
   UpdateHydrostatics();
+  UpdateAddedMass(false);  // the velocity is taken as it is
 }
 
 void HydrodynamicsAction::UpdateHydrostatics() {
@@ -162,6 +163,39 @@ void HydrodynamicsAction::UpdateHydrostatics() {
   }
   c.buoyant_mass = water_.density() * s.submerged_volume;
   for (int i = 0; i < 3; ++i) c.r_b[i] = s.center_of_buoyancy[i];
+}
+
+void HydrodynamicsAction::UpdateAddedMass(bool conserve) {
+  Substep& k = *substep_;
+  internal::SubstepConstants& c = k.constants;
+  const double f = settings_.scale_added_mass_with_wetted_fraction ? state_.wetted_fraction : 1.0;
+  if (f == c.added_mass_scale) return;  // always, for a hull that never breaks the surface
+  // Added mass through the surface (docs/integration.md): M_A scales with the submerged fraction.
+  const double f_old = c.added_mass_scale;
+  const Vector6 M_old_nu_r = Eigen::Map<const Matrix6>(c.M) * state_.nu_r;
+  k.compiled.SetAddedMassScale(f, &c);
+  const std::vector<PointMass>& payloads = effector_output_.point_masses;
+  k.compiled.SetMassProperties(payloads.data(), int(payloads.size()), &c);
+  mass_matrix_ = Eigen::Map<const Matrix6>(c.M);
+  // Never energy from nothing. Entering (f grows), the water newly entrained starts at rest
+  // relative to the current, so the momentum M ν_r of body and entrained water is kept and the
+  // body slows (von Kármán's water entry): ½ pᵀ M⁻¹ p falls as M grows. Leaving (f falls), the
+  // water left behind keeps its own momentum and the body keeps its velocity: ½ ν_rᵀ M ν_r falls.
+  if (conserve && f > f_old) {
+    const Vector6 nu_r = Eigen::Map<const Matrix6>(c.M_inverse) * M_old_nu_r;
+    internal::SubstepLanes<double>& l = k.lanes;
+    for (int i = 0; i < 6; ++i) l.nu_r[i] = l.nu[i] = nu_r[i];
+    for (int i = 0; i < 3; ++i) l.nu[i] += state_.current_S[i];
+    state_.nu_r = nu_r;
+    state_.nu = Eigen::Map<const Vector6>(l.nu);
+  }
+  // Bullet's mass and inertia hold the absorbed part of the scaled added mass, so that they
+  // nowhere exceed M (contacts, docs/integration.md). The velocity impulses of this substep use
+  // them.
+  body_->setMassProps(btScalar(c.bullet_mass),
+                      btVector3(btScalar(c.bullet_inertia_B[0]), btScalar(c.bullet_inertia_B[1]),
+                                btScalar(c.bullet_inertia_B[2])));
+  body_->updateInertiaTensor();
 }
 
 void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
@@ -213,8 +247,9 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     s.center_of_gravity = Vec3(c.r_g);
     has_payloads_ = !out.point_masses.empty();
   }
-  masses_established_ = true;
   UpdateHydrostatics();
+  UpdateAddedMass(masses_established_);
+  masses_established_ = true;
   damping_scale_ = settings_.scale_damping_with_wetted_fraction ? s.wetted_fraction : 1.0;
   k.compiled.SetDampingScale(dt, damping_scale_, &c);
   for (int i = 0; i < kControlSlots; ++i) l.controls[i] = controls_[i];
@@ -255,8 +290,7 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     angular_impulse_W += dt * contact_moment_W;
     v_next_W += dt * contact_force_W / c.bullet_mass;
     w_next_W +=
-        R_WB *
-        (R_WB.transpose() * (dt * contact_moment_W)).cwiseQuotient(k.compiled.bullet_inertia_B());
+        R_WB * (R_WB.transpose() * (dt * contact_moment_W)).cwiseQuotient(Vec3(c.bullet_inertia_B));
   }
   body_->applyCentralImpulse(ToBullet(impulse_W));
   body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
@@ -304,8 +338,8 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
     const Vector6 nu_r_mean = 0.5 * (nu_r_start_ + nu_r_next);
     wrenches_.rigid_body_coriolis = Wrench::FromVector(-C_RB * nu_r_mean);
     wrenches_.added_mass_coriolis = Wrench::FromVector(-C_A * nu_r_mean);
-    wrenches_.added_mass_inertia =
-        Wrench::FromVector(-compiled.added_mass_O() * (nu_r_next - nu_r_start_) / substep_dt_);
+    wrenches_.added_mass_inertia = Wrench::FromVector(-Eigen::Map<const Matrix6>(c.M_A) *
+                                                      (nu_r_next - nu_r_start_) / substep_dt_);
     diagnostics_pending_ = false;
   }
   return wrenches_;

@@ -50,6 +50,10 @@ class Water;
 struct HydrodynamicsSettings {
   /// Scale damping and cross-flow drag by the wetted fraction when the hull breaks the surface.
   bool scale_damping_with_wetted_fraction = true;
+  /// Scale the added mass (M_A, C_A, the added mass Bullet holds and the entrained water's share of
+  /// the current's acceleration) by the wetted fraction: none in air, all of it fully submerged,
+  /// continuous between (docs/integration.md, "Added mass through the surface").
+  bool scale_added_mass_with_wetted_fraction = true;
   /// Length of debug-draw force arrows per newton [m/N].
   double debug_force_scale = 1e-3;
 };
@@ -146,6 +150,10 @@ class HydrodynamicsAction : public btActionInterface {
   void ReadState();
   /// Submerged volume, wetted fraction and centre of buoyancy of state_ for the body pose.
   void UpdateHydrostatics();
+  /// Scales the added mass by the wetted fraction (settings_), and Bullet's mass and inertia with
+  /// it. With `conserve`, a growing added mass keeps the momentum M ν_r, a shrinking one the
+  /// velocity; else the velocity is kept either way.
+  void UpdateAddedMass(bool conserve);
 
   btRigidBody* body_;
   const Water& water_;

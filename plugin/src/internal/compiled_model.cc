@@ -98,11 +98,20 @@ CompiledModel::CompiledModel(const VehicleModel& model, double density) : model_
   // axes. Only contacts see these; free motion is integrated with the full matrix.
   const Vector3& r_g = model_.mass.center_of_gravity;
   const Matrix6 added_mass_G = TransportAddedMass(added_mass_O_, -r_g);
-  bullet_mass_ =
-      model_.mass.mass + AbsorbedTranslationalAddedMass(added_mass_G, model_.added_mass.absorption);
+  bullet_dry_mass_ = model_.mass.mass;
+  bullet_added_mass_ = AbsorbedTranslationalAddedMass(added_mass_G, model_.added_mass.absorption);
   const Matrix3 I_G_B = model_.R_BS * (model_.mass.inertia + added_mass_G.block<3, 3>(3, 3)) *
                         model_.R_BS.transpose();
   bullet_inertia_B_ = I_G_B.diagonal();
+  bullet_added_inertia_B_ =
+      (model_.R_BS * added_mass_G.block<3, 3>(3, 3) * model_.R_BS.transpose()).diagonal();
+  // The isotropic parts of M_A, written apart in C_A (AddAddedMassCoriolis).
+  const Vector6 d = added_mass_O_.diagonal();
+  const double linear = Median(d[0], d[1], d[2]), angular = Median(d[3], d[4], d[5]);
+  M_A_coriolis_ = added_mass_O_;
+  M_A_coriolis_.diagonal() -=
+      (Vector6() << linear, linear, linear, angular, angular, angular).finished();
+  added_mass_isotropic_ = linear;
 
   std::vector<std::pair<CompiledTerm, double>> compiled_terms[HydroTerm::kMaxFactors + 1];
   for (const HydroTerm& term : model_.terms) {
@@ -170,16 +179,8 @@ void CompiledModel::FillConstants(const Water& water, double dt, SubstepConstant
   Copy(water.ned().origin_W(), c->ned_origin_W);
   Copy(p_BoO_B_, c->p_BoO_B);
   Copy(water.gravity_W(), c->gravity_W);
-  for (int i = 0; i < 36; ++i) c->M_A[i] = added_mass_O_.data()[i];
-  // The isotropic parts of M_A, written apart in C_A (AddAddedMassCoriolis).
-  const Vector6 d = added_mass_O_.diagonal();
-  const double linear = Median(d[0], d[1], d[2]), angular = Median(d[3], d[4], d[5]);
-  Matrix6 M_A_coriolis = added_mass_O_;
-  M_A_coriolis.diagonal() -=
-      (Vector6() << linear, linear, linear, angular, angular, angular).finished();
-  for (int i = 0; i < 36; ++i) c->M_A_coriolis[i] = M_A_coriolis.data()[i];
-  c->added_mass_isotropic = linear;
   c->added_mass_coriolis = model_.added_mass.coriolis;
+  SetAddedMassScale(1.0, c);
   SetMassProperties(nullptr, 0, c);
   c->buoyant_mass = water.density() * model_.hydrostatics.displaced_volume;
   Copy(model_.hydrostatics.center_of_buoyancy, c->r_b);
@@ -188,8 +189,21 @@ void CompiledModel::FillConstants(const Water& water, double dt, SubstepConstant
   c->stations = stations_.data();
   c->station_count = int(stations_.size());
   SetDampingScale(dt, 1.0, c);
-  c->bullet_mass = bullet_mass_;
-  Copy(bullet_inertia_B_, c->bullet_inertia_B);
+}
+
+void CompiledModel::SetAddedMassScale(double f, SubstepConstants* c) const {
+  // f = 1 gives the model's values bit for bit (1·x = x): the fleet and always-submerged hulls.
+  c->added_mass_scale = f;
+  for (int i = 0; i < 36; ++i) {
+    c->M_A[i] = f * added_mass_O_.data()[i];
+    c->M_A_coriolis[i] = f * M_A_coriolis_.data()[i];
+  }
+  c->added_mass_isotropic = f * added_mass_isotropic_;
+  c->bullet_mass = bullet_dry_mass_ + f * bullet_added_mass_;
+  for (int i = 0; i < 3; ++i) {
+    const double dry = bullet_inertia_B_[i] - bullet_added_inertia_B_[i];
+    c->bullet_inertia_B[i] = f == 1 ? bullet_inertia_B_[i] : dry + f * bullet_added_inertia_B_[i];
+  }
 }
 
 void CompiledModel::SetMassProperties(const PointMass* payloads, int count,
@@ -212,7 +226,7 @@ void CompiledModel::SetMassProperties(const PointMass* payloads, int count,
   M.block<3, 3>(0, 3) = -m * Skew(r_g);
   M.block<3, 3>(3, 0) = m * Skew(r_g);
   M.block<3, 3>(3, 3) = I_o;
-  M += added_mass_O_;
+  M += Eigen::Map<const Matrix6>(c->M_A);
   // Exactly symmetric (the model is checked to 1e-6): the substep's trapezoidal step reads
   // M − ½dt C as the transpose of M + ½dt C (AssembleStep).
   M = (0.5 * (M + M.transpose())).eval();

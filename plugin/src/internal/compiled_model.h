@@ -34,15 +34,21 @@ class CompiledModel {
   const Matrix6& added_mass_O() const { return added_mass_O_; }  ///< M_A about O, S
   const Vector3& p_BoO_B() const { return p_BoO_B_; }            ///< O in B
   bool body_axes_are_sname() const { return body_axes_are_sname_; }
-  double bullet_mass() const { return bullet_mass_; }  ///< dry mass plus the absorbed added mass
-  const Vector3& bullet_inertia_B() const { return bullet_inertia_B_; }  ///< diagonal, B
+  /// Dry mass plus the absorbed added mass, fully submerged.
+  double bullet_mass() const { return bullet_dry_mass_ + bullet_added_mass_; }
+  /// Diagonal, B, fully submerged.
+  const Vector3& bullet_inertia_B() const { return bullet_inertia_B_; }
 
   /// Fills *c for a substep of dt from the model and the water, with the dry mass and the fully
   /// submerged hull; c's pointers point into this object.
   void FillConstants(const Water& water, double dt, SubstepConstants* c) const;
-  /// Sets c's mass, CG, inertia about O and M = M_RB + M_A from the dry mass plus point payloads
-  /// (positions from O, S).
+  /// Sets c's mass, CG, inertia about O and M = M_RB + f M_A from the dry mass plus point payloads
+  /// (positions from O, S), with f = c->added_mass_scale.
   void SetMassProperties(const PointMass* payloads, int count, SubstepConstants* c) const;
+  /// Sets c's added mass to f times the model's (f in [0, 1], the hull's submerged fraction): M_A,
+  /// the Coriolis parts and Bullet's mass and inertia. M and M⁻¹ follow at the next
+  /// SetMassProperties.
+  void SetAddedMassScale(double f, SubstepConstants* c) const;
   /// Sets c's coefficients and cross-flow scale for dt and the damping scale s (the wetted
   /// fraction, or 1), re-scaling the coefficients only when dt or s changed since the last call.
   void SetDampingScale(double dt, double damping_scale, SubstepConstants* c) const;
@@ -59,8 +65,12 @@ class CompiledModel {
   Matrix6 added_mass_O_;
   Vector3 p_BoO_B_;
   bool body_axes_are_sname_;
-  double bullet_mass_;
+  double bullet_dry_mass_;
+  double bullet_added_mass_;  ///< the absorbed part of the added mass, fully submerged
   Vector3 bullet_inertia_B_;
+  Vector3 bullet_added_inertia_B_;  ///< the added part of bullet_inertia_B_
+  Matrix6 M_A_coriolis_;  ///< M_A − diag(ā, ā, ā, ā_r, ā_r, ā_r) (SubstepConstants)
+  double added_mass_isotropic_ = 0;
   std::vector<CompiledTerm> terms_;  ///< those with n factors end at terms_end_[n]
   int terms_end_[5] = {};
   std::vector<double> coefficients_;  ///< of terms_

@@ -57,10 +57,14 @@ struct SubstepConstants {
   double ned_origin_W[3] = {};
   double p_BoO_B[3] = {};  ///< O in B
   double gravity_W[3] = {};
-  // Mass and hydrostatics (dry mass plus payloads, submerged part of the hull).
-  double M[36] = {};          ///< M_RB + M_A about O, S, exactly symmetric
-  double M_A[36] = {};        ///< about O, S
-  double M_inverse[36] = {};  ///< M⁻¹, for velocity changes made outside the action
+  // Mass and hydrostatics (dry mass plus payloads, submerged part of the hull). The added mass is
+  // the model's times added_mass_scale, the submerged fraction of the hull (docs/integration.md,
+  // "Added mass through the surface"): M_A, M_A_coriolis, added_mass_isotropic, M, M_inverse and
+  // Bullet's mass and inertia below all hold the scaled added mass.
+  double added_mass_scale = 1;  ///< f in [0, 1]
+  double M[36] = {};            ///< M_RB + f M_A about O, S, exactly symmetric
+  double M_A[36] = {};          ///< f times the model's, about O, S
+  double M_inverse[36] = {};    ///< M⁻¹, for velocity changes made outside the action
   bool added_mass_coriolis = true;
   // The Coriolis matrices are written with the isotropic parts split off (AddRigidBodyCoriolis,
   // AddAddedMassCoriolis): ā the median of M_A's translational diagonal, ā_r of its rotational.
