@@ -4,9 +4,11 @@
 #include "avalon/hydrodynamics_fleet.h"
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -221,6 +223,46 @@ TEST(HydrodynamicsFleet, SinkingSpheresReachTheAnalyticTerminalVelocities) {
     EXPECT_NEAR(s.nu[kHeave], v_t, 0.01 * v_t) << "sphere " << i;
     EXPECT_NEAR(s.nu[kSurge], 0.0, 1e-6) << "sphere " << i;
   }
+  for (auto& b : bodies) world.world().removeRigidBody(b.get());
+}
+
+TEST(HydrodynamicsFleet, ReportsARunawayAsTheActionDoes) {
+  // The action's run-time fault check (HydrodynamicsAction.ReportsARunawayInsteadOfSilentNonsense)
+  // in a fleet: NPS AUV II with xuu's sign flipped and allowed accelerates to a blow-up from 2 m/s,
+  // and stays at rest from rest. The faulty one is flagged as the action flags it, the other never.
+  std::ifstream in(std::string(AVALON_ASSETS_DIR) + "/vehicles/nps_auv2.toml");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  text.replace(text.find("xuu = -3.85e-3"), 14, "xuu = +3.85e-3");
+  text.replace(text.find("[vehicle]\n"), 10,
+               "[vehicle]\nallow_negative_damping = true\nmax_speed = 20.0\n");
+  const VehicleModel model = ParseVehicleModel(text, "typo.toml");
+  TestWorld world;
+  HydrodynamicsFleet fleet(model, world.water());
+  btSphereShape shape(0.5);
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  for (int i = 0; i < 2; ++i) {
+    btRigidBody::btRigidBodyConstructionInfo info(btScalar(model.mass.mass), nullptr, &shape);
+    info.m_startWorldTransform.setBasis(ToBullet(testing::WorldFromNed({})));
+    info.m_startWorldTransform.setOrigin(btVector3(btScalar(10 * i), 0, -50));
+    bodies.push_back(std::make_unique<btRigidBody>(info));
+    world.world().addRigidBody(bodies.back().get());
+    fleet.Add(bodies.back().get());
+  }
+  bodies[0]->setLinearVelocity(btVector3(0, 2, 0));  // 2 m/s north: ahead
+  world.world().addAction(&fleet);
+  world.Run(1.0);
+  EXPECT_EQ(fleet.state(0).fault, StateFault::kNone);
+  for (int i = 0; i < 600 && fleet.state(0).fault == StateFault::kNone; ++i)
+    world.Run(0.5, 1.0 / 60);
+  world.world().removeAction(&fleet);
+  const VehicleState s = fleet.state(0);
+  ASSERT_EQ(s.fault, StateFault::kSpeed) << StateFaultName(s.fault);
+  EXPECT_GT(s.fault_value, 20.0);
+  EXPECT_LT(s.fault_value, 30.0);  // seen within a substep of crossing
+  EXPECT_GT(s.fault_time, 1.0);
+  EXPECT_EQ(fleet.state(1).fault, StateFault::kNone);
   for (auto& b : bodies) world.world().removeRigidBody(b.get());
 }
 

@@ -48,11 +48,18 @@ struct HydrodynamicsFleet::Impl {
     compiled.FillConstants(water, 0.0, &constants);
   }
 
+  // A vehicle's velocity shadow (internal::VelocityShadow) is split: the Bullet-side part, read
+  // and written per body, here; the doubles, read and written four at a time, in its group.
   struct Vehicle {
     btRigidBody* body = nullptr;
     int saved_flags = 0;
-    internal::VelocityShadow shadow;
-    internal::CurrentMemory current;
+    btVector3 stored_v_W{0, 0, 0};  ///< what Bullet held after the last impulses
+    btVector3 stored_w_W{0, 0, 0};
+    bool shadow_valid = false;  ///< VelocityShadow::valid
+    // The first fault (VehicleState::fault), as the action latches it.
+    StateFault fault = StateFault::kNone;
+    double fault_time = 0;
+    double fault_value = 0;
   };
   // What persists between substeps for four vehicles, in lanes: vehicle i is lane i % 4 of group
   // i / 4. The inputs are set by commands; ν_r and the current are the last substep's.
@@ -61,7 +68,37 @@ struct HydrodynamicsFleet::Impl {
     Pack4 wrench[6] = {};
     Pack4 nu_r[6] = {};
     Pack4 current_S[3] = {};
+    // The velocity shadow's doubles (VelocityShadow: v_W, w_W, nu_r, current_W; has_nu_r is
+    // always true once valid).
+    Pack4 shadow_v_W[3] = {};
+    Pack4 shadow_w_W[3] = {};
+    Pack4 shadow_nu_r[6] = {};
+    Pack4 shadow_current_W[3] = {};
+    // The current's memory (internal::CurrentMemory); its revision is the fleet's
+    // memory_revision, the same for every vehicle that has had a substep.
+    Pack4 memory_current_W[3] = {};
+    Pack4 memory_depth = {};
+    internal::Mask4 memory_valid = {};
   };
+
+  /// Vehicle i's velocity shadow, whole.
+  internal::VelocityShadow Shadow(int i) const {
+    const Vehicle& v = vehicles[size_t(i)];
+    const Group& g = groups[size_t(i / kLanes)];
+    const int k = lane(i);
+    internal::VelocityShadow s;
+    for (int j = 0; j < 3; ++j) {
+      s.v_W[j] = g.shadow_v_W[j][k];
+      s.w_W[j] = g.shadow_w_W[j][k];
+      s.current_W[j] = g.shadow_current_W[j][k];
+    }
+    for (int j = 0; j < 6; ++j) s.nu_r[j] = g.shadow_nu_r[j][k];
+    s.has_nu_r = v.shadow_valid;
+    s.stored_v_W = v.stored_v_W;
+    s.stored_w_W = v.stored_w_W;
+    s.valid = v.shadow_valid;
+    return s;
+  }
 
   Vehicle& at(int i) {
     if (i < 0 || i >= int(vehicles.size())) {
@@ -77,6 +114,7 @@ struct HydrodynamicsFleet::Impl {
   internal::FleetKernels kernels;
   std::vector<Vehicle> vehicles;
   std::vector<Group> groups;
+  std::uint64_t memory_revision = 0;  ///< the water's current_revision() at the last substep
 };
 
 HydrodynamicsFleet::HydrodynamicsFleet(const VehicleModel& model, const Water& water,
@@ -102,9 +140,10 @@ int HydrodynamicsFleet::Add(btRigidBody* body) {
   f.vehicles.push_back(v);
   // Before the first substep, the state is the body as it was given (the action's RefreshState).
   SubstepLanes<double> l{};
-  internal::ReadVehicle(*v.body, v.shadow, f.constants, water_, &l);
+  internal::ReadVehicle(*v.body, internal::VelocityShadow{}, f.constants, water_, &l);
   Impl::Group& g = f.group(index);
   const int lane = Impl::lane(index);
+  g.memory_valid[lane] = 0;
   for (int i = 0; i < kControlSlots; ++i) g.controls[i][lane] = 0;
   for (int i = 0; i < 6; ++i) {
     g.wrench[i][lane] = 0;
@@ -130,7 +169,16 @@ btRigidBody* HydrodynamicsFleet::Remove(int vehicle) {
     to.wrench[i][a] = from.wrench[i][b];
     to.nu_r[i][a] = from.nu_r[i][b];
   }
-  for (int i = 0; i < 3; ++i) to.current_S[i][a] = from.current_S[i][b];
+  for (int i = 0; i < 3; ++i) {
+    to.current_S[i][a] = from.current_S[i][b];
+    to.shadow_v_W[i][a] = from.shadow_v_W[i][b];
+    to.shadow_w_W[i][a] = from.shadow_w_W[i][b];
+    to.shadow_current_W[i][a] = from.shadow_current_W[i][b];
+    to.memory_current_W[i][a] = from.memory_current_W[i][b];
+  }
+  for (int i = 0; i < 6; ++i) to.shadow_nu_r[i][a] = from.shadow_nu_r[i][b];
+  to.memory_depth[a] = from.memory_depth[b];
+  to.memory_valid[a] = from.memory_valid[b];
   f.vehicles.pop_back();
   if (last % kLanes == 0) f.groups.pop_back();
   return body;
@@ -180,7 +228,7 @@ VehicleState HydrodynamicsFleet::state(int vehicle) const {
   const Impl::Group& g = impl_->group(vehicle);
   const int lane = Impl::lane(vehicle);
   SubstepLanes<double> l{};
-  internal::ReadVehicle(*v.body, v.shadow, impl_->constants, water_, &l);
+  internal::ReadVehicle(*v.body, impl_->Shadow(vehicle), impl_->constants, water_, &l);
   VehicleState s;
   internal::SetStateFromReading(l, water_, &s);
   // The velocity is the one the last substep ended with, as the action's state() has it.
@@ -194,6 +242,9 @@ VehicleState HydrodynamicsFleet::state(int vehicle) const {
   s.submerged_volume = model.hydrostatics.displaced_volume;
   s.center_of_buoyancy = model.hydrostatics.center_of_buoyancy;
   s.wetted_fraction = 1;
+  s.fault = v.fault;
+  s.fault_time = v.fault_time;
+  s.fault_value = v.fault_value;
   return s;
 }
 
@@ -216,6 +267,7 @@ void HydrodynamicsFleet::debugDraw(btIDebugDraw* drawer) {
 }
 
 void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
+  using Reading = internal::VelocityShadow::Reading;
   const double dt = double(bullet_dt);
   if (!(dt > 0)) return;
   Impl& f = *impl_;
@@ -224,12 +276,25 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   const Matrix3& R_WN = water_.ned().R_WN();
   const int count = int(f.vehicles.size());
   SubstepLanes<Pack4> l;
-  internal::VelocityShadow::Reading readings[kLanes];
+  Reading readings[kLanes];
   const std::uint64_t revision = water_.current_revision();
+  const ModelLimits& limits = f.compiled.model().limits;
+  const double max_speed2 = limits.max_speed * limits.max_speed;
+  const double max_rate2 = limits.max_angular_rate * limits.max_angular_rate;
+  const bool still_water = revision == f.memory_revision;
+  // A uniform current is the same at every depth: read it once.
+  const bool uniform = water_.settings().current.profile.empty();
+  Pack4 uniform_current_W[3] = {};
+  if (uniform) {
+    const Vector3 current_W = R_WN * water_.CurrentNed(0.0);
+    for (int i = 0; i < 3; ++i) uniform_current_W[i] = internal::Splat<Pack4>(current_W[i]);
+  }
   for (int first = 0; first < count; first += kLanes) {
     Impl::Group& g = f.groups[size_t(first / kLanes)];
-    // Gather four bodies into the lanes; a last, partial group repeats its last vehicle.
+    // Gather four bodies into the lanes; a last, partial group repeats its last vehicle, read as
+    // Bullet holds it (its lanes of the group hold nobody's shadow).
     const int used = count - first < kLanes ? count - first : kLanes;
+    internal::Mask4 own = {};
     for (int lane = 0; lane < kLanes; ++lane) {
       const Impl::Vehicle& v = f.vehicles[size_t(first + (lane < used ? lane : used - 1))];
       const btTransform& X_WB = v.body->getWorldTransform();
@@ -238,32 +303,40 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
         for (int i = 0; i < 3; ++i) l.R_WB[i + 3 * j][lane] = double(R[i][j]);
         l.p_WB[j][lane] = double(X_WB.getOrigin()[j]);
       }
-      double v_W[3], w_W[3];
-      readings[lane] = v.shadow.Read(*v.body, v_W, w_W);
+      // VelocityShadow::Read: Bullet's velocity, and whether it is still what was stored.
+      const btVector3& v_W = v.body->getLinearVelocity();
+      const btVector3& w_W = v.body->getAngularVelocity();
       for (int i = 0; i < 3; ++i) {
-        l.v_W[i][lane] = v_W[i];
-        l.w_W[i][lane] = w_W[i];
+        l.v_W[i][lane] = double(v_W[i]);
+        l.w_W[i][lane] = double(w_W[i]);
       }
+      const bool same =
+          internal::SameBits(v_W, v.stored_v_W) && internal::SameBits(w_W, v.stored_w_W);
+      readings[lane] = !(lane < used && v.shadow_valid) ? Reading::kBullet
+                       : same                           ? Reading::kOwn
+                                                        : Reading::kOutside;
+      own[lane] = readings[lane] == Reading::kOwn ? -1 : 0;
+    }
+    for (int i = 0; i < 3; ++i) {
+      l.v_W[i] = internal::Select(own, g.shadow_v_W[i], l.v_W[i]);
+      l.w_W[i] = internal::Select(own, g.shadow_w_W[i], l.w_W[i]);
     }
     for (int i = 0; i < kControlSlots; ++i) l.controls[i] = g.controls[i];
     for (int i = 0; i < 6; ++i) l.tau[i] = g.wrench[i];
     f.kernels.read_kinematics(c, &l);
-    // The velocity each substep starts from, as the action's: the shadow's body-frame velocity,
-    // outside changes re-mapped through M (ResolveVelocity).
-    for (int lane = 0; lane < kLanes; ++lane) {
-      if (readings[lane] == internal::VelocityShadow::Reading::kBullet) continue;
-      const Impl::Vehicle& v = f.vehicles[size_t(first + (lane < used ? lane : used - 1))];
-      const internal::VelocityShadow& shadow = v.shadow;
-      if (readings[lane] == internal::VelocityShadow::Reading::kOwn && shadow.has_nu_r) {
-        // ResolveVelocity's kOwn case, straight into the lanes: ν_r⁺ plus the current in S.
-        for (int i = 0; i < 3; ++i) {
-          l.nu[i][lane] = shadow.nu_r[i] + (l.R_WS[3 * i][lane] * shadow.current_W[0] +
-                                            l.R_WS[3 * i + 1][lane] * shadow.current_W[1] +
-                                            l.R_WS[3 * i + 2][lane] * shadow.current_W[2]);
-          l.nu[3 + i][lane] = shadow.nu_r[3 + i];
-        }
-        continue;
+    // The velocity each substep starts from, as the action's (ResolveVelocity). kOwn: the
+    // shadow's body-frame ν_r⁺ plus the current in S, four at a time.
+    {
+      Pack4 current_S[3];
+      internal::MultiplyTransposed3(l.R_WS, g.shadow_current_W, current_S);
+      for (int i = 0; i < 3; ++i) {
+        l.nu[i] = internal::Select(own, g.shadow_nu_r[i] + current_S[i], l.nu[i]);
+        l.nu[3 + i] = internal::Select(own, g.shadow_nu_r[3 + i], l.nu[3 + i]);
       }
+    }
+    // kOutside: outside changes re-mapped through M, one lane at a time.
+    for (int lane = 0; lane < used; ++lane) {
+      if (readings[lane] != Reading::kOutside) continue;
       SubstepLanes<double> one;
       for (int i = 0; i < 9; ++i) {
         one.R_WB[i] = l.R_WB[i][lane];
@@ -274,37 +347,86 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
         one.v_W[i] = l.v_W[i][lane];
         one.w_W[i] = l.w_W[i][lane];
       }
-      internal::ResolveVelocity(v.shadow, readings[lane], c, &one);
+      internal::ResolveVelocity(f.Shadow(first + lane), readings[lane], c, &one);
       for (int i = 0; i < 6; ++i) l.nu[i][lane] = one.nu[i];
     }
     // The current at each vehicle's depth.
-    for (int lane = 0; lane < kLanes; ++lane) {
-      const Vector3 current_W = R_WN * water_.CurrentNed(l.position_ned[2][lane]);
-      for (int i = 0; i < 3; ++i) l.current_W[i][lane] = current_W[i];
-    }
-    // The water's acceleration, as the action meets it (AddCurrentAcceleration).
-    for (int lane = 0; lane < used; ++lane) {
-      internal::CurrentMemory& memory = f.vehicles[size_t(first + lane)].current;
-      if (memory.valid && memory.revision == revision) {  // still water: remember the reading
-        for (int i = 0; i < 3; ++i) memory.current_W[i] = l.current_W[i][lane];
-        memory.depth = l.position_ned[2][lane];
-        continue;
+    if (uniform) {
+      for (int i = 0; i < 3; ++i) l.current_W[i] = uniform_current_W[i];
+    } else {
+      for (int lane = 0; lane < kLanes; ++lane) {
+        const Vector3 current_W = R_WN * water_.CurrentNed(l.position_ned[2][lane]);
+        for (int i = 0; i < 3; ++i) l.current_W[i][lane] = current_W[i];
       }
-      double R_WS[9], current_W[3], tau[6];
-      for (int i = 0; i < 9; ++i) R_WS[i] = l.R_WS[i][lane];
-      for (int i = 0; i < 3; ++i) current_W[i] = l.current_W[i][lane];
-      for (int i = 0; i < 6; ++i) tau[i] = l.tau[i][lane];
-      internal::AddCurrentAcceleration(c, water_, dt, R_WS, current_W, l.position_ned[2][lane],
-                                       &memory, tau);
-      for (int i = 0; i < 6; ++i) l.tau[i][lane] = tau[i];
     }
+    // The water's acceleration, as the action meets it (AddCurrentAcceleration); in still water
+    // only the reading is remembered (below).
+    if (!still_water || !internal::All(g.memory_valid)) {
+      for (int lane = 0; lane < used; ++lane) {
+        internal::CurrentMemory memory;
+        for (int i = 0; i < 3; ++i) memory.current_W[i] = g.memory_current_W[i][lane];
+        memory.depth = g.memory_depth[lane];
+        memory.revision = f.memory_revision;
+        memory.valid = g.memory_valid[lane] != 0;
+        double R_WS[9], current_W[3], tau[6];
+        for (int i = 0; i < 9; ++i) R_WS[i] = l.R_WS[i][lane];
+        for (int i = 0; i < 3; ++i) current_W[i] = l.current_W[i][lane];
+        for (int i = 0; i < 6; ++i) tau[i] = l.tau[i][lane];
+        internal::AddCurrentAcceleration(c, water_, dt, R_WS, current_W, l.position_ned[2][lane],
+                                         &memory, tau);
+        for (int i = 0; i < 6; ++i) l.tau[i][lane] = tau[i];
+      }
+    }
+    for (int i = 0; i < 3; ++i) g.memory_current_W[i] = l.current_W[i];
+    g.memory_depth = l.position_ned[2];
+    g.memory_valid = internal::Mask4{-1, -1, -1, -1};
     f.kernels.step(c, &l);
     // Scatter: impulses to the bodies whose step was finite (as the action, leave the others and
-    // keep the velocity they were read with).
-    for (int i = 0; i < 3; ++i) g.current_S[i] = l.current_S[i];
-    for (int i = 0; i < 6; ++i) g.nu_r[i] = internal::Select(l.ok, l.nu_r_next[i], l.nu_r[i]);
+    // keep the velocity they were read with, and their shadows).
+    const internal::Mask4 ok = l.ok;
+    for (int i = 0; i < 3; ++i) {
+      g.current_S[i] = l.current_S[i];
+      g.shadow_v_W[i] = internal::Select(ok, l.v_next_W[i], g.shadow_v_W[i]);
+      g.shadow_w_W[i] = internal::Select(ok, l.w_next_W[i], g.shadow_w_W[i]);
+      g.shadow_current_W[i] = internal::Select(ok, l.current_W[i], g.shadow_current_W[i]);
+    }
+    for (int i = 0; i < 6; ++i) {
+      g.nu_r[i] = internal::Select(ok, l.nu_r_next[i], l.nu_r[i]);
+      g.shadow_nu_r[i] = internal::Select(ok, l.nu_r_next[i], g.shadow_nu_r[i]);
+    }
+    // The run-time fault check (the action's CheckLimits): a step that was not finite, or a state
+    // beyond what the model declares it is good for; four at a time, lane by lane only on a fault.
+    {
+      Pack4 speed2 = l.nu_r_next[0] * l.nu_r_next[0], rate2 = l.nu_r_next[3] * l.nu_r_next[3];
+      for (int i = 1; i < 3; ++i) {
+        speed2 += l.nu_r_next[i] * l.nu_r_next[i];
+        rate2 += l.nu_r_next[3 + i] * l.nu_r_next[3 + i];
+      }
+      const internal::Mask4 fine = internal::And(
+          ok, internal::And(internal::LessEqual(speed2, internal::Splat<Pack4>(max_speed2)),
+                            internal::LessEqual(rate2, internal::Splat<Pack4>(max_rate2))));
+      if (!internal::All(fine)) {
+        for (int lane = 0; lane < used; ++lane) {
+          Impl::Vehicle& v = f.vehicles[size_t(first + lane)];
+          if (fine[lane] != 0 || v.fault != StateFault::kNone) continue;
+          const double speed = std::sqrt(speed2[lane]), rate = std::sqrt(rate2[lane]);
+          v.fault_time = water_.time();
+          if (ok[lane] == 0 || !std::isfinite(speed) || !std::isfinite(rate)) {
+            v.fault = StateFault::kNonFinite;
+            v.fault_value = 0;
+          } else if (!(speed <= limits.max_speed)) {
+            v.fault = StateFault::kSpeed;
+            v.fault_value = speed;
+          } else {
+            v.fault = StateFault::kAngularRate;
+            v.fault_value = rate;
+          }
+        }
+      }
+    }
+    const btVector3 one(1, 1, 1);
     for (int lane = 0; lane < used; ++lane) {
-      if (l.ok[lane] == 0) continue;
+      if (ok[lane] == 0) continue;
       Impl::Vehicle& v = f.vehicles[size_t(first + lane)];
       v.body->applyCentralImpulse(btVector3(btScalar(l.impulse_W[0][lane]),
                                             btScalar(l.impulse_W[1][lane]),
@@ -312,14 +434,14 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
       v.body->applyTorqueImpulse(btVector3(btScalar(l.angular_impulse_W[0][lane]),
                                            btScalar(l.angular_impulse_W[1][lane]),
                                            btScalar(l.angular_impulse_W[2][lane])));
-      const double v_next[3] = {l.v_next_W[0][lane], l.v_next_W[1][lane], l.v_next_W[2][lane]};
-      const double w_next[3] = {l.w_next_W[0][lane], l.w_next_W[1][lane], l.w_next_W[2][lane]};
-      double nu_r_next[6], current_W[3];
-      for (int i = 0; i < 6; ++i) nu_r_next[i] = l.nu_r_next[i][lane];
-      for (int i = 0; i < 3; ++i) current_W[i] = l.current_W[i][lane];
-      v.shadow.Remember(*v.body, v_next, w_next, nu_r_next, current_W);
+      // VelocityShadow::Remember, the Bullet side.
+      v.stored_v_W = v.body->getLinearVelocity();
+      v.stored_w_W = v.body->getAngularVelocity();
+      v.shadow_valid = internal::SameBits(v.body->getLinearFactor(), one) &&
+                       internal::SameBits(v.body->getAngularFactor(), one);
     }
   }
+  f.memory_revision = revision;
 }
 
 }  // namespace avalon
