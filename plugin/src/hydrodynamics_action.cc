@@ -43,6 +43,13 @@ void LatchFault(StateFault fault, double value, VehicleState* s) {
 // A state beyond what the model declares it is good for (ModelLimits), or not finite. The
 // negated comparisons catch NaN.
 void CheckLimits(const ModelLimits& limits, VehicleState* s) {
+  // Within both limits (the common case) without a square root; NaN fails the comparison.
+  const double speed2 = s->nu_r.head<3>().squaredNorm();
+  const double rate2 = s->nu_r.tail<3>().squaredNorm();
+  if (speed2 <= limits.max_speed * limits.max_speed &&
+      rate2 <= limits.max_angular_rate * limits.max_angular_rate) {
+    return;
+  }
   const double speed = s->nu_r.head<3>().norm();
   const double rate = s->nu_r.tail<3>().norm();
   if (!std::isfinite(speed) || !std::isfinite(rate)) {
@@ -247,8 +254,12 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     s.center_of_gravity = Vec3(c.r_g);
     has_payloads_ = !out.point_masses.empty();
   }
-  UpdateHydrostatics();
-  UpdateAddedMass(masses_established_);
+  // A hull that never breaks the surface keeps the hydrostatics and the added mass RefreshState
+  // set (both independent of payloads).
+  if (!hull_is_always_submerged_) {
+    UpdateHydrostatics();
+    UpdateAddedMass(masses_established_);
+  }
   masses_established_ = true;
   damping_scale_ = settings_.scale_damping_with_wetted_fraction ? s.wetted_fraction : 1.0;
   k.compiled.SetDampingScale(dt, damping_scale_, &c);

@@ -242,19 +242,14 @@ void CompiledModel::SetMassProperties(const PointMass* payloads, int count,
   for (int i = 0; i < 36; ++i) c->M[i] = M.data()[i];
 }
 
-void CompiledModel::SetDampingScale(double dt, double damping_scale, SubstepConstants* c) const {
-  if (dt != scaled_for_dt_ || damping_scale != scaled_for_damping_scale_) {
-    // Implicit terms go into the matrix as −dt·H, explicit ones into the right side as +dt·τ.
-    for (size_t i = 0; i < terms_.size(); ++i) {
-      const double k = dt * damping_scale * coefficients_[i];
-      scaled_coefficients_[i] = terms_[i].implicit ? -k : k;
-    }
-    scaled_for_dt_ = dt;
-    scaled_for_damping_scale_ = damping_scale;
+void CompiledModel::ScaleCoefficients(double dt, double damping_scale) const {
+  // Implicit terms go into the matrix as −dt·H, explicit ones into the right side as +dt·τ.
+  for (size_t i = 0; i < terms_.size(); ++i) {
+    const double k = dt * damping_scale * coefficients_[i];
+    scaled_coefficients_[i] = terms_[i].implicit ? -k : k;
   }
-  c->dt = dt;
-  c->scaled_coefficients = scaled_coefficients_.data();
-  c->cross_flow_scale = -dt * damping_scale;
+  scaled_for_dt_ = dt;
+  scaled_for_damping_scale_ = damping_scale;
 }
 
 namespace {

@@ -51,7 +51,14 @@ class CompiledModel {
   void SetAddedMassScale(double f, SubstepConstants* c) const;
   /// Sets c's coefficients and cross-flow scale for dt and the damping scale s (the wetted
   /// fraction, or 1), re-scaling the coefficients only when dt or s changed since the last call.
-  void SetDampingScale(double dt, double damping_scale, SubstepConstants* c) const;
+  void SetDampingScale(double dt, double damping_scale, SubstepConstants* c) const {
+    if (dt != scaled_for_dt_ || damping_scale != scaled_for_damping_scale_) {
+      ScaleCoefficients(dt, damping_scale);
+    }
+    c->dt = dt;
+    c->scaled_coefficients = scaled_coefficients_.data();
+    c->cross_flow_scale = -dt * damping_scale;
+  }
 
   // The terms unscaled, for the diagnostics (SumTerms, AddCrossFlow in substep.h).
   const CompiledTerm* terms() const { return terms_.data(); }
@@ -61,6 +68,8 @@ class CompiledModel {
   int station_count() const { return int(stations_.size()); }
 
  private:
+  void ScaleCoefficients(double dt, double damping_scale) const;
+
   VehicleModel model_;
   Matrix6 added_mass_O_;
   Vector3 p_BoO_B_;
