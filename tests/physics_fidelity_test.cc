@@ -293,6 +293,27 @@ TEST(AcceleratingCurrent, CarriesANeutrallyBuoyantSphereWithTheWater) {
   EXPECT_NEAR(action.state().nu[kSurge], u - a / 60, 1e-9);
 }
 
+TEST(AcceleratingCurrent, TheDiagnosticsShowTheForceOfTheAcceleratingWater) {
+  // wrenches().current_acceleration is (ρ∇ + m_a)·a_c along the ramp while it ramps, 0 before.
+  TestWorld world;
+  const VehicleModel model = SphereModel(0.5, 1.0, 0.47);
+  auto& action = world.AddVehicle(model, Vector3(0, 0, 50));
+  const double a = 0.05, start = 1.0;
+  CurrentRamp ramp(&world.water(), a, start);
+  world.world().addAction(&ramp);
+  world.Run(0.5, 1.0 / 60);
+  EXPECT_EQ(action.wrenches().current_acceleration.force.norm(), 0.0);
+  world.Run(5.0, 1.0 / 60);
+  world.world().removeAction(&ramp);
+  const double expected =
+      (kRho * model.hydrostatics.displaced_volume + model.added_mass.matrix(0, 0)) * a;
+  const Wrench& w = action.wrenches().current_acceleration;
+  // The sphere sits level, heading north: the ramp is along surge. The diagnostic is τ less the
+  // effectors' wrench (none here): rounding only.
+  EXPECT_NEAR(w.force[kSurge], expected, 1e-6 * expected);
+  EXPECT_NEAR(w.force.tail<2>().norm(), 0.0, 1e-9 * expected);
+}
+
 TEST(AcceleratingCurrent, PushesAHeavySphereWithTheDisplacedAndEntrainedWater) {
   // Without drag, a sphere of relative density 3 in a current accelerating at a_c accelerates at
   // (ρ∇ + m_a) a_c / (m + m_a) = (1 + ½) / (3 + ½) a_c (its weight is held by a vertical Bullet

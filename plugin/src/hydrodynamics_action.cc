@@ -135,7 +135,11 @@ double HydrodynamicsAction::KineticEnergy() const {
 
 void HydrodynamicsAction::ReadState() {
   Substep& k = *substep_;
-  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, &k.lanes);
+  // A uniform current that has not changed since the last substep read it is what it read.
+  const bool known = k.current.valid && k.current.revision == water_.current_revision() &&
+                     water_.settings().current.profile.empty();
+  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, &k.lanes,
+                        known ? k.current.current_W : nullptr);
   internal::SetStateFromReading(k.lanes, water_, &state_);
 }
 
@@ -279,20 +283,40 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   }
 
   // The diagnostics are computed when asked for (wrenches()).
-  nu_r_start_ = s.nu_r;
   substep_dt_ = dt;
-  wrenches_.effectors = out.wrench;
-  wrenches_.contact = out.contact_wrench;
   diagnostics_pending_ = true;
 
-  const bool has_contact_wrench =
-      !out.contact_wrench.force.isZero(0) || !out.contact_wrench.moment.isZero(0);
+  const bool has_contact_wrench = !effectors_.empty() && (!out.contact_wrench.force.isZero(0) ||
+                                                          !out.contact_wrench.moment.isZero(0));
+  if (!has_contact_wrench) {
+    body_->applyCentralImpulse(
+        btVector3(btScalar(l.impulse_W[0]), btScalar(l.impulse_W[1]), btScalar(l.impulse_W[2])));
+    body_->applyTorqueImpulse(btVector3(btScalar(l.angular_impulse_W[0]),
+                                        btScalar(l.angular_impulse_W[1]),
+                                        btScalar(l.angular_impulse_W[2])));
+    k.shadow.Remember(*body_, l.v_next_W, l.w_next_W, l.nu_r_next, l.current_W);
+  } else {
+    ApplyWithContactWrench();
+  }
+  s.nu_r = Eigen::Map<const Vector6>(l.nu_r_next);
+  s.nu = s.nu_r;
+  s.nu.head<3>() += s.current_S;
+  CheckLimits(k.compiled.model().limits, &s);
+}
+
+void HydrodynamicsAction::ApplyWithContactWrench() {
+  Substep& k = *substep_;
+  const internal::SubstepConstants& c = k.constants;
+  internal::SubstepLanes<double>& l = k.lanes;
+  const VehicleState& s = state_;
+  const EffectorOutput& out = effector_output_;
+  const double dt = c.dt;
   Vector3 impulse_W = Vec3(l.impulse_W);
   Vector3 angular_impulse_W = Vec3(l.angular_impulse_W);
   Vector3 v_next_W = Vec3(l.v_next_W);
   Vector3 w_next_W = Vec3(l.w_next_W);
   // Contact-borne forces go in with Bullet's mass, about the body origin.
-  if (has_contact_wrench) {
+  {
     const Matrix3 R_WB = Mat3(l.R_WB);
     const Vector3 contact_force_W = s.R_WS * out.contact_wrench.force;
     const Vector3 contact_moment_W =
@@ -305,14 +329,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   }
   body_->applyCentralImpulse(ToBullet(impulse_W));
   body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
-  // The body-frame ν_r⁺ is what the body holds unless a contact wrench went in on top of it.
-  k.shadow.Remember(*body_, v_next_W.data(), w_next_W.data(),
-                    has_contact_wrench ? nullptr : l.nu_r_next, l.current_W);
-
-  s.nu_r = Eigen::Map<const Vector6>(l.nu_r_next);
-  s.nu = s.nu_r;
-  s.nu.head<3>() += s.current_S;
-  CheckLimits(k.compiled.model().limits, &s);
+  // The body-frame ν_r⁺ is not what the body holds: a contact wrench went in on top of it.
+  k.shadow.Remember(*body_, v_next_W.data(), w_next_W.data());
 }
 
 const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
@@ -321,6 +339,15 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
     const internal::CompiledModel& compiled = substep_->compiled;
     const internal::SubstepConstants& c = substep_->constants;
     const VehicleState& s = state_;
+    // The lanes and the effectors' output stay as the substep left them until the next substep
+    // (or RefreshState, which asks for these first).
+    const Vector6 nu_r_start = Eigen::Map<const Vector6>(substep_->lanes.nu_r);
+    wrenches_.effectors = effector_output_.wrench;
+    wrenches_.contact = effector_output_.contact_wrench;
+    // The step's τ is the effectors' wrench plus the current's acceleration (updateAction).
+    wrenches_.current_acceleration = Wrench::FromVector(
+        Eigen::Map<const Vector6>(substep_->lanes.tau) -
+        (Vector6() << effector_output_.wrench.force, effector_output_.wrench.moment).finished());
     const Vector3 g_S = s.R_WS.transpose() * water_.gravity_W();
     const Vector3 weight = s.mass * g_S;
     const Vector3 buoyancy = -water_.density() * s.submerged_volume * g_S;
@@ -330,27 +357,27 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
     const Vector6& nu_r_next = s.nu_r;
     double sums[internal::kTermSumCount] = {};
     internal::SumTerms(compiled.terms(), compiled.terms_end(), compiled.coefficients(),
-                       nu_r_start_.data(), controls_, sums);
-    internal::AddCrossFlow(compiled.stations(), compiled.station_count(), 1.0, nu_r_start_.data(),
+                       nu_r_start.data(), controls_, sums);
+    internal::AddCrossFlow(compiled.stations(), compiled.station_count(), 1.0, nu_r_start.data(),
                            sums);
     const Matrix6 H = damping_scale_ * Eigen::Map<const Matrix6>(sums);
     const Vector6 explicit_terms =
         damping_scale_ * Eigen::Map<const Vector6>(sums + internal::kTermSumExplicit);
     Matrix6 C_RB = Matrix6::Zero();
     internal::AddRigidBodyCoriolis(1.0, c.mass, c.mass, c.r_g, c.I_o_coriolis,
-                                   nu_r_start_.data() + 3, C_RB.data());
+                                   nu_r_start.data() + 3, C_RB.data());
     Matrix6 C_A = Matrix6::Zero();
     if (c.added_mass_coriolis) {
-      internal::AddAddedMassCoriolis(1.0, c.M_A_coriolis, c.added_mass_isotropic,
-                                     nu_r_start_.data(), C_A.data());
+      internal::AddAddedMassCoriolis(1.0, c.M_A_coriolis, c.added_mass_isotropic, nu_r_start.data(),
+                                     C_A.data());
     }
     wrenches_.damping = Wrench::FromVector(H * nu_r_next + explicit_terms);
     // The Coriolis terms act on the substep's mean velocity (trapezoidal rule, substep.h).
-    const Vector6 nu_r_mean = 0.5 * (nu_r_start_ + nu_r_next);
+    const Vector6 nu_r_mean = 0.5 * (nu_r_start + nu_r_next);
     wrenches_.rigid_body_coriolis = Wrench::FromVector(-C_RB * nu_r_mean);
     wrenches_.added_mass_coriolis = Wrench::FromVector(-C_A * nu_r_mean);
     wrenches_.added_mass_inertia = Wrench::FromVector(-Eigen::Map<const Matrix6>(c.M_A) *
-                                                      (nu_r_next - nu_r_start_) / substep_dt_);
+                                                      (nu_r_next - nu_r_start) / substep_dt_);
     diagnostics_pending_ = false;
   }
   return wrenches_;

@@ -27,6 +27,7 @@ void ReadKinematicsBaseline(const internal::SubstepConstants& c, SubstepLanes<Pa
 void StepBaseline(const internal::SubstepConstants& c, SubstepLanes<Pack4>* l) {
   internal::RelativeVelocity(l);
   internal::Step(c, l);
+  internal::CheckWithinLimits(c, l);
 }
 
 internal::FleetKernels ChooseKernels(HydrodynamicsFleet::InstructionSet set) {
@@ -279,8 +280,6 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   Reading readings[kLanes];
   const std::uint64_t revision = water_.current_revision();
   const ModelLimits& limits = f.compiled.model().limits;
-  const double max_speed2 = limits.max_speed * limits.max_speed;
-  const double max_rate2 = limits.max_angular_rate * limits.max_angular_rate;
   const bool still_water = revision == f.memory_revision;
   // A uniform current is the same at every depth: read it once.
   const bool uniform = water_.settings().current.profile.empty();
@@ -394,33 +393,28 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
       g.nu_r[i] = internal::Select(ok, l.nu_r_next[i], l.nu_r[i]);
       g.shadow_nu_r[i] = internal::Select(ok, l.nu_r_next[i], g.shadow_nu_r[i]);
     }
-    // The run-time fault check (the action's CheckLimits): a step that was not finite, or a state
-    // beyond what the model declares it is good for; four at a time, lane by lane only on a fault.
-    {
-      Pack4 speed2 = l.nu_r_next[0] * l.nu_r_next[0], rate2 = l.nu_r_next[3] * l.nu_r_next[3];
-      for (int i = 1; i < 3; ++i) {
-        speed2 += l.nu_r_next[i] * l.nu_r_next[i];
-        rate2 += l.nu_r_next[3 + i] * l.nu_r_next[3 + i];
-      }
-      const internal::Mask4 fine = internal::And(
-          ok, internal::And(internal::LessEqual(speed2, internal::Splat<Pack4>(max_speed2)),
-                            internal::LessEqual(rate2, internal::Splat<Pack4>(max_rate2))));
-      if (!internal::All(fine)) {
-        for (int lane = 0; lane < used; ++lane) {
-          Impl::Vehicle& v = f.vehicles[size_t(first + lane)];
-          if (fine[lane] != 0 || v.fault != StateFault::kNone) continue;
-          const double speed = std::sqrt(speed2[lane]), rate = std::sqrt(rate2[lane]);
-          v.fault_time = water_.time();
-          if (ok[lane] == 0 || !std::isfinite(speed) || !std::isfinite(rate)) {
-            v.fault = StateFault::kNonFinite;
-            v.fault_value = 0;
-          } else if (!(speed <= limits.max_speed)) {
-            v.fault = StateFault::kSpeed;
-            v.fault_value = speed;
-          } else {
-            v.fault = StateFault::kAngularRate;
-            v.fault_value = rate;
-          }
+    // The run-time fault check (the action's CheckLimits; the kernel compared four at a time),
+    // lane by lane only on a fault.
+    if (!internal::All(l.within_limits)) {
+      for (int lane = 0; lane < used; ++lane) {
+        Impl::Vehicle& v = f.vehicles[size_t(first + lane)];
+        if (l.within_limits[lane] != 0 || v.fault != StateFault::kNone) continue;
+        double speed2 = 0, rate2 = 0;
+        for (int i = 0; i < 3; ++i) {
+          speed2 += l.nu_r_next[i][lane] * l.nu_r_next[i][lane];
+          rate2 += l.nu_r_next[3 + i][lane] * l.nu_r_next[3 + i][lane];
+        }
+        const double speed = std::sqrt(speed2), rate = std::sqrt(rate2);
+        v.fault_time = water_.time();
+        if (ok[lane] == 0 || !std::isfinite(speed) || !std::isfinite(rate)) {
+          v.fault = StateFault::kNonFinite;
+          v.fault_value = 0;
+        } else if (!(speed <= limits.max_speed)) {
+          v.fault = StateFault::kSpeed;
+          v.fault_value = speed;
+        } else {
+          v.fault = StateFault::kAngularRate;
+          v.fault_value = rate;
         }
       }
     }

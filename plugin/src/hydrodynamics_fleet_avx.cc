@@ -12,6 +12,7 @@ void ReadKinematicsAvx(const SubstepConstants& c, SubstepLanes<Pack4>* l) { Read
 void StepAvx(const SubstepConstants& c, SubstepLanes<Pack4>* l) {
   RelativeVelocity(l);
   Step(c, l);
+  CheckWithinLimits(c, l);
 }
 
 }  // namespace avalon::internal

@@ -68,6 +68,9 @@ struct WrenchBreakdown {
   Wrench added_mass_inertia;   ///< −M_A ν̇_r, the fluid's reaction to acceleration
   Wrench effectors;            ///< sum of the effectors' wrenches (actuators, control forces)
   Wrench contact;              ///< effectors' contact wrenches
+  /// Froude–Krylov and entrained-water force of an accelerating current, (ρ∇ + M_A)·a_c (zero in
+  /// a steady current; docs/integration.md).
+  Wrench current_acceleration;
 };
 
 class HydrodynamicsAction : public btActionInterface {
@@ -154,6 +157,9 @@ class HydrodynamicsAction : public btActionInterface {
   /// it. With `conserve`, a growing added mass keeps the momentum M ν_r, a shrinking one the
   /// velocity; else the velocity is kept either way.
   void UpdateAddedMass(bool conserve);
+  /// The end of a substep whose effectors gave a contact wrench: the step's impulses plus that
+  /// wrench's, with Bullet's mass.
+  void ApplyWithContactWrench();
 
   btRigidBody* body_;
   const Water& water_;
@@ -172,9 +178,8 @@ class HydrodynamicsAction : public btActionInterface {
   Matrix6 mass_matrix_;
   bool masses_established_ = false;  ///< a substep has run: later mass changes keep momentum
   bool has_payloads_ = false;  ///< the last substep had point masses (mass_matrix_ includes them)
-  // What wrenches() needs of the last substep: the velocity it started from, its length and the
-  // damping scale (the wetted fraction, or 1).
-  Vector6 nu_r_start_ = Vector6::Zero();
+  // What wrenches() needs of the last substep besides its lanes (the velocity it started from)
+  // and the effectors' output: its length and the damping scale (the wetted fraction, or 1).
   double damping_scale_ = 1;
   double substep_dt_ = 0;
   mutable WrenchBreakdown wrenches_;

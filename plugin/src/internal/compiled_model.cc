@@ -180,6 +180,8 @@ void CompiledModel::FillConstants(const Water& water, double dt, SubstepConstant
   Copy(p_BoO_B_, c->p_BoO_B);
   Copy(water.gravity_W(), c->gravity_W);
   c->added_mass_coriolis = model_.added_mass.coriolis;
+  c->max_speed_squared = model_.limits.max_speed * model_.limits.max_speed;
+  c->max_angular_rate_squared = model_.limits.max_angular_rate * model_.limits.max_angular_rate;
   SetAddedMassScale(1.0, c);
   SetMassProperties(nullptr, 0, c);
   c->buoyant_mass = water.density() * model_.hydrostatics.displaced_volume;
@@ -313,12 +315,16 @@ void ResolveVelocity(const VelocityShadow& shadow, VelocityShadow::Reading readi
 }
 
 void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
-                 const Water& water, SubstepLanes<double>* l) {
+                 const Water& water, SubstepLanes<double>* l, const double* known_current_W) {
   const VelocityShadow::Reading reading = ReadBody(body, shadow, l->R_WB, l->p_WB, l->v_W, l->w_W);
   ReadKinematics(c, l, !(reading == VelocityShadow::Reading::kOwn && shadow.has_nu_r));
   ResolveVelocity(shadow, reading, c, l);
-  const Vector3 current_W = water.ned().R_WN() * water.CurrentNed(l->position_ned[2]);
-  for (int i = 0; i < 3; ++i) l->current_W[i] = current_W[i];
+  if (known_current_W != nullptr) {
+    for (int i = 0; i < 3; ++i) l->current_W[i] = known_current_W[i];
+  } else {
+    const Vector3 current_W = water.ned().R_WN() * water.CurrentNed(l->position_ned[2]);
+    for (int i = 0; i < 3; ++i) l->current_W[i] = current_W[i];
+  }
   RelativeVelocity(l);
 }
 

@@ -166,8 +166,11 @@ VelocityShadow::Reading ReadBody(const btRigidBody& body, const VelocityShadow& 
 
 /// One vehicle's reading for a substep (the action's, and the fleet's state()): the body through
 /// the shadow, ReadKinematics, ResolveVelocity, the current at O's depth and RelativeVelocity.
+/// `known_current_W`, unless null, is the current at O (W) when the caller knows it already (a
+/// uniform current unchanged since it was last read).
 void ReadVehicle(const btRigidBody& body, const VelocityShadow& shadow, const SubstepConstants& c,
-                 const Water& water, SubstepLanes<double>* l);
+                 const Water& water, SubstepLanes<double>* l,
+                 const double* known_current_W = nullptr);
 /// Sets the clock, pose, velocities and current of *s from a reading.
 void SetStateFromReading(const SubstepLanes<double>& l, const Water& water, VehicleState* s);
 

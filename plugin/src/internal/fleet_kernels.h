@@ -8,7 +8,7 @@ namespace avalon::internal {
 
 struct FleetKernels {
   void (*read_kinematics)(const SubstepConstants& c, SubstepLanes<Pack4>* l);
-  /// RelativeVelocity, then Step.
+  /// RelativeVelocity, Step, then CheckWithinLimits.
   void (*step)(const SubstepConstants& c, SubstepLanes<Pack4>* l);
   const char* instruction_set;
 };

@@ -83,6 +83,9 @@ struct SubstepConstants {
   const CompiledStation* stations = nullptr;
   int station_count = 0;
   double cross_flow_scale = 0;  ///< −dt·s (s: the damping scale, the wetted fraction or 1)
+  // The model's limits, squared (ModelLimits: max_speed, max_angular_rate).
+  double max_speed_squared = 0;
+  double max_angular_rate_squared = 0;
   // The substep and Bullet's mass properties.
   double dt = 0;
   double bullet_mass = 0;
@@ -119,6 +122,7 @@ struct SubstepLanes {
   T impulse_W[3];
   T angular_impulse_W[3];
   Mask ok;
+  Mask within_limits;  ///< ok, and ν_r⁺ within the model's limits (CheckLimits; the fleet only)
 };
 
 /// Solves one vehicle's A x = b with partial pivoting (A column-major 6×6): the fallback when
@@ -342,6 +346,17 @@ void RotateByAngularVelocity(const T* w, double dt, const T* x, T* y) {
   Cross(a, x, a_x);
   Cross(a, a_x, a_a_x);
   for (int i = 0; i < 3; ++i) y[i] = x[i] + k1 * a_x[i] + k2 * a_a_x[i];
+}
+
+/// l->within_limits: the lanes whose step was finite and whose ν_r⁺ is within the model's limits
+/// (|v_r| ≤ max_speed, |ω| ≤ max_angular_rate, compared squared; NaN compares false).
+template <class T>
+void CheckWithinLimits(const SubstepConstants& c, SubstepLanes<T>* l) {
+  const T* nu = l->nu_r_next;
+  const T speed2 = nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2];
+  const T rate2 = nu[3] * nu[3] + nu[4] * nu[4] + nu[5] * nu[5];
+  l->within_limits = And(l->ok, And(LessEqual(speed2, Splat<T>(c.max_speed_squared)),
+                                    LessEqual(rate2, Splat<T>(c.max_angular_rate_squared))));
 }
 
 /// R_WS, O's position in W and NED, and ν (over ground, S) from the body's pose and velocity.
