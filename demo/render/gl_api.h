@@ -47,6 +47,7 @@ namespace avalon::internal {
   X(PFNGLDISABLEPROC, Disable, "glDisable")                                                 \
   X(PFNGLDRAWARRAYSPROC, DrawArrays, "glDrawArrays")                                        \
   X(PFNGLDRAWELEMENTSPROC, DrawElements, "glDrawElements")                                  \
+  X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced, "glDrawElementsInstanced")       \
   X(PFNGLENABLEPROC, Enable, "glEnable")                                                    \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray, "glEnableVertexAttribArray") \
   X(PFNGLFINISHPROC, Finish, "glFinish")                                                    \
@@ -81,6 +82,7 @@ namespace avalon::internal {
   X(PFNGLUNIFORM3FVPROC, Uniform3fv, "glUniform3fv")                                        \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv, "glUniformMatrix4fv")                      \
   X(PFNGLUSEPROGRAMPROC, UseProgram, "glUseProgram")                                        \
+  X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor, "glVertexAttribDivisor")             \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer, "glVertexAttribPointer")             \
   X(PFNGLVIEWPORTPROC, Viewport, "glViewport")
 

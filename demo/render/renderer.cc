@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "render/internal/gl_program.h"
 
 namespace avalon {
@@ -28,6 +30,7 @@ uniform vec3 u_light_pos[4];
 uniform vec3 u_light_dir[4];
 uniform vec3 u_light_colour[4];
 uniform float u_light_cos_inner[4];
+uniform float u_light_cone_scale[4];  // 1 / (cos inner - cos outer): no division per pixel
 uniform float u_light_cos_outer[4];
 uniform float u_light_range[4];
 
@@ -37,11 +40,17 @@ vec3 WaterColour(vec3 dir) {
   return u_water * (0.25 + 1.1 * smoothstep(-0.5, 1.0, h)) * (0.4 + 2.0 * u_ambient);
 }
 
+// The beam's edge: smoothstep(cos outer, cos inner, cos_angle), exactly 0 outside the outer cone.
+float Cone(int i, float cos_angle) {
+  float t = clamp((cos_angle - u_light_cos_outer[i]) * u_light_cone_scale[i], 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
 vec3 LightRadiance(int i, vec3 p, out vec3 l) {
   vec3 d = u_light_pos[i] - p;
   float dist = max(length(d), 1e-3);
   l = d / dist;
-  float cone = smoothstep(u_light_cos_outer[i], u_light_cos_inner[i], dot(-l, u_light_dir[i]));
+  float cone = Cone(i, dot(-l, u_light_dir[i]));
   float r = dist / u_light_range[i];
   return u_light_colour[i] * cone / (1.0 + r * r) * exp(-u_extinction * dist);
 }
@@ -67,8 +76,7 @@ vec3 BeamScatter(vec3 p_end) {
     vec3 pc = u_eye + dir * tc;
     vec3 from_light = pc - u_light_pos[i];
     float dl = max(length(from_light), 1e-3);
-    float cone = smoothstep(u_light_cos_outer[i], u_light_cos_inner[i],
-                            dot(from_light / dl, u_light_dir[i]));
+    float cone = Cone(i, dot(from_light / dl, u_light_dir[i]));
     sum += u_light_colour[i] * cone * integral * exp(-u_extinction * (dl + tc));
   }
   return sum * u_beam_scatter * 0.004;
@@ -100,8 +108,12 @@ vec4 Display(vec3 c) {
 constexpr const char* kMeshVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
+#ifdef INSTANCED
+layout(location = 2) in mat4 a_model;  // a rigid pose per copy: its rotation turns the normals
+#else
 uniform mat4 u_model;
 uniform mat4 u_normal_matrix;
+#endif
 uniform mat4 u_view_projection;
 out vec3 v_position;
 out vec3 v_normal;
@@ -112,12 +124,19 @@ out vec3 v_lamp[4];
 out vec3 v_ambient;
 uniform vec3 u_downwelling;
 void main() {
-  vec4 p = u_model * vec4(a_position, 1.0);
+#ifdef INSTANCED
+  mat4 model = a_model;
+  mat3 normal_matrix = mat3(a_model);
+#else
+  mat4 model = u_model;
+  mat3 normal_matrix = mat3(u_normal_matrix);
+#endif
+  vec4 p = model * vec4(a_position, 1.0);
   v_position = p.xyz;
   // Downwelling daylight, attenuated per channel with depth below the camera (Beer-Lambert).
   float below_eye = clamp(dot(u_eye - p.xyz, u_up), -20.0, 60.0);
   v_ambient = u_ambient * exp(-u_downwelling * below_eye) * mix(vec3(0.4), 3.0 * u_water, 0.35);
-  v_normal = mat3(u_normal_matrix) * a_normal;
+  v_normal = normal_matrix * a_normal;
   v_scatter = BeamScatter(p.xyz);
   vec3 d = p.xyz - u_eye;
   float dist = length(d);
@@ -127,7 +146,7 @@ void main() {
     float dl = length(u_light_pos[i] - p.xyz);
     float r = dl / u_light_range[i];
     v_lamp[i] = i < u_light_count
-                    ? u_light_colour[i] / (1.0 + r * r) * exp(-u_extinction * dl)
+                    ? 2.5 * u_light_colour[i] / (1.0 + r * r) * exp(-u_extinction * dl)
                     : vec3(0.0);
   }
   gl_Position = u_view_projection * p;
@@ -156,15 +175,20 @@ void main() {
   vec3 ambient = v_ambient * (0.25 + 0.75 * sky);
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
-  for (int i = 0; i < u_light_count; ++i) {
+  // LIGHT_MASK (defined in front of this source) names the lamps that can reach the surface
+  // drawn: the renderer leaves out, per object, the lamps whose cone misses it or whose light
+  // is spent in the water before it gets there (llvmpipe runs both sides of every branch, so a
+  // test per pixel would save nothing).
+  for (int i = 0; i < 4; ++i) {
+    if (((LIGHT_MASK >> i) & 1) == 0) continue;
     vec3 l = normalize(u_light_pos[i] - v_position);
-    float cone = smoothstep(u_light_cos_outer[i], u_light_cos_inner[i], dot(-l, u_light_dir[i]));
-    vec3 radiance = 2.5 * cone * v_lamp[i];
+    vec3 radiance = Cone(i, dot(-l, u_light_dir[i])) * v_lamp[i];
     diffuse += radiance * max(dot(n, l), 0.0);
     // Schlick's rational stand-in for pow(n.h, shininess): no exp/log per pixel.
     float nh = max(dot(n, normalize(l + v)), 0.0);
-    specular += radiance * u_specular * nh / (u_shininess - u_shininess * nh + nh);
+    specular += radiance * (nh / (u_shininess - u_shininess * nh + nh));
   }
+  specular *= u_specular;
   vec3 colour = u_albedo * (ambient + diffuse + u_emissive) + specular;
   frag_colour = Display(colour * v_transmittance + v_fog_colour + v_scatter);
 }
@@ -232,12 +256,75 @@ std::string WaterShader(const char* body) {
   return std::string("#version 330 core\n") + kWaterGlsl + body;
 }
 
+// A sphere around a mesh's vertices (mesh frame [m]): what frustum culling and the choice of
+// the lamps that can reach a surface test.
+struct BoundingSphere {
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  float radius = 0;
+};
+
 struct GpuMesh {
   unsigned vao = 0;
   unsigned vbo = 0;
   unsigned ebo = 0;
   int index_count = 0;
+  BoundingSphere bound;
 };
+
+// An instance batch's vertex array: the mesh's buffers and a buffer of per-copy poses.
+struct GpuBatch {
+  unsigned vao = 0;
+  unsigned instance_vbo = 0;
+  MeshId mesh = 0;
+};
+
+// A lamp in the world for this frame, as the shaders see it.
+struct LampInWorld {
+  Eigen::Vector3f position;
+  Eigen::Vector3f direction;  // unit
+  Eigen::Vector3f colour;
+  float outer_angle;
+  float range;
+};
+
+// Below this linear radiance (before exposure) a lamp's light on a surface is not worth shading:
+// added to the darkest water the scenes show (about 3e-3), it moves the display by under 1/255.
+constexpr float kNegligibleLampRadiance = 1e-4f;
+
+// Whether lamp `lamp` can add visible light anywhere in the sphere (c, r) [m, world]: inside its
+// cone (the shader's smoothstep is exactly 0 outside the outer angle), and, at the nearest
+// point, bright enough after the water between lamp, surface and eye. `reflectance` bounds what
+// the material returns of the light (diffuse albedo + specular).
+bool LampReaches(const LampInWorld& lamp, const Eigen::Vector3f& c, float r,
+                 const Eigen::Vector3f& eye, const Eigen::Vector3f& extinction,
+                 const Eigen::Vector3f& view_extinction, float reflectance) {
+  const Eigen::Vector3f v = c - lamp.position;
+  const float distance = v.norm();
+  if (distance > r) {
+    const float axis_angle = std::acos(std::clamp(v.dot(lamp.direction) / distance, -1.0f, 1.0f));
+    if (axis_angle > lamp.outer_angle + std::asin(std::min(r / distance, 1.0f))) return false;
+  }
+  const float d_lamp = std::max(distance - r, 0.0f);
+  const float d_eye = std::max((c - eye).norm() - r, 0.0f);
+  const float falloff = 2.5f / (1.0f + (d_lamp / lamp.range) * (d_lamp / lamp.range));
+  const Eigen::Vector3f seen =
+      (lamp.colour.array() * (-extinction.array() * d_lamp - view_extinction.array() * d_eye).exp())
+          .matrix();
+  return falloff * seen.maxCoeff() * reflectance >= kNegligibleLampRadiance;
+}
+
+// Whether the sphere (c, r) [m, world] is at least partly inside the view frustum of
+// view_projection (Gribb and Hartmann's planes from the rows of the matrix).
+bool SphereInFrustum(const Eigen::Matrix4f& view_projection, const Eigen::Vector3f& c, float r) {
+  const Eigen::Vector4f p(c.x(), c.y(), c.z(), 1.0f);
+  for (int row = 0; row < 3; ++row) {
+    for (float sign : {1.0f, -1.0f}) {
+      const Eigen::Vector4f plane = view_projection.row(3) + sign * view_projection.row(row);
+      if (plane.dot(p) < -r * plane.head<3>().norm()) return false;
+    }
+  }
+  return true;
+}
 
 struct LineVertex {
   float position[3];
@@ -259,8 +346,6 @@ class RendererImpl {
  public:
   RendererImpl(GlProcLoader loader, int msaa_samples)
       : gl_(LoadGlApi(loader)), samples_(std::max(1, msaa_samples)) {
-    mesh_program_ =
-        GlProgram(gl_, WaterShader(kMeshVertex).c_str(), WaterShader(kMeshFragment).c_str());
     background_program_ = GlProgram(gl_, WaterShader(kBackgroundVertex).c_str(),
                                     WaterShader(kBackgroundFragment).c_str());
     line_program_ = GlProgram(gl_, kLineVertex, WaterShader(kLineFragment).c_str());
@@ -290,6 +375,7 @@ class RendererImpl {
   }
 
   const GlApi& gl() const { return gl_; }
+  const DrawStatistics& statistics() const { return statistics_; }
 
   void Draw(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
             int width, int height, unsigned target) {
@@ -322,6 +408,137 @@ class RendererImpl {
   }
 
  private:
+  // The mesh program that shades the lamps in light_mask (bit i: lamp i), for single objects or
+  // for instance batches, compiled on first use.
+  const GlProgram& MeshProgram(unsigned light_mask, bool instanced) {
+    GlProgram& program = mesh_programs_[instanced ? 1 : 0][light_mask];
+    if (program.id() == 0) {
+      const std::string defines = std::string(instanced ? "#define INSTANCED\n" : "") +
+                                  "#define LIGHT_MASK " + std::to_string(light_mask) + "\n";
+      program = GlProgram(gl_, WaterShader((defines + kMeshVertex).c_str()).c_str(),
+                          WaterShader((defines + kMeshFragment).c_str()).c_str());
+    }
+    return program;
+  }
+
+  // Makes program current for this viewport, setting its per-frame uniforms on first use.
+  void UseMeshProgram(const GlProgram& program, const RenderScene& scene, const CameraPose& camera,
+                      const DrawOptions& options, const Eigen::Matrix4f& view_projection) {
+    if (std::find(programs_ready_.begin(), programs_ready_.end(), &program) !=
+        programs_ready_.end()) {
+      gl_.UseProgram(program.id());
+      return;
+    }
+    SetWaterUniforms(program, scene, camera, options.look);
+    gl_.UniformMatrix4fv(program.Uniform("u_view_projection"), 1, GL_FALSE, view_projection.data());
+    programs_ready_.push_back(&program);
+  }
+
+  // The instance batches: the copies in view, one draw per batch.
+  void DrawInstanceBatches(const RenderScene& scene, const CameraPose& camera,
+                           const DrawOptions& options, const Eigen::Matrix4f& view_projection,
+                           const Eigen::Vector3f& extinction,
+                           const Eigen::Vector3f& view_extinction) {
+    const Eigen::Vector3f eye = camera.eye_W.cast<float>();
+    for (std::size_t b = 0; b < scene.instance_batches().size(); ++b) {
+      const InstanceBatch& batch = scene.instance_batches()[b];
+      if (batch.X_WO.empty() || batch.mesh >= meshes_.size()) continue;
+      const GpuMesh& mesh = meshes_[batch.mesh];
+      instance_data_.clear();
+      unsigned mask = 0;
+      for (const Eigen::Isometry3f& X : batch.X_WO) {
+        const Eigen::Vector3f centre = X * mesh.bound.centre;
+        if (!SphereInFrustum(view_projection, centre, mesh.bound.radius)) continue;
+        mask |=
+            LampMask(centre, mesh.bound.radius, eye, extinction, view_extinction, batch.material);
+        instance_data_.insert(instance_data_.end(), X.matrix().data(), X.matrix().data() + 16);
+      }
+      const int copies = int(instance_data_.size() / 16);
+      if (copies == 0) continue;
+      const GpuBatch& gpu = BatchArrays(b, batch.mesh);
+      const GlProgram& program = MeshProgram(mask, true);
+      UseMeshProgram(program, scene, camera, options, view_projection);
+      SetMaterialUniforms(program, batch.material);
+      gl_.BindVertexArray(gpu.vao);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, gpu.instance_vbo);
+      gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(instance_data_.size() * sizeof(float)),
+                     instance_data_.data(), GL_STREAM_DRAW);
+      gl_.DrawElementsInstanced(GL_TRIANGLES, GLsizei(mesh.index_count), GL_UNSIGNED_INT, nullptr,
+                                copies);
+      ++statistics_.draw_calls;
+      statistics_.instances += copies;
+    }
+  }
+
+  // The lamps (bit i: lamp i) that can light the sphere (centre, radius) [m, world] of material m.
+  unsigned LampMask(const Eigen::Vector3f& centre, float radius, const Eigen::Vector3f& eye,
+                    const Eigen::Vector3f& extinction, const Eigen::Vector3f& view_extinction,
+                    const Material& m) const {
+    unsigned mask = 0;
+    for (std::size_t i = 0; i < lamps_.size(); ++i) {
+      if (LampReaches(lamps_[i], centre, radius, eye, extinction, view_extinction,
+                      m.albedo.maxCoeff() + m.specular + m.emissive)) {
+        mask |= 1u << i;
+      }
+    }
+    return mask;
+  }
+
+  void SetMaterialUniforms(const GlProgram& program, const Material& m) {
+    gl_.Uniform3fv(program.Uniform("u_albedo"), 1, m.albedo.data());
+    gl_.Uniform1f(program.Uniform("u_specular"), m.specular);
+    gl_.Uniform1f(program.Uniform("u_shininess"), std::max(m.shininess, 1.0f));
+    gl_.Uniform1f(program.Uniform("u_emissive"), m.emissive);
+  }
+
+  // Batch b's vertex array for mesh, made on first use (or when the batch's mesh changed).
+  const GpuBatch& BatchArrays(std::size_t b, MeshId mesh_id) {
+    if (batches_.size() <= b) batches_.resize(b + 1);
+    GpuBatch& batch = batches_[b];
+    if (batch.vao != 0 && batch.mesh == mesh_id) return batch;
+    ReleaseBatch(&batch);
+    const GpuMesh& mesh = meshes_[mesh_id];
+    batch.mesh = mesh_id;
+    gl_.GenVertexArrays(1, &batch.vao);
+    gl_.GenBuffers(1, &batch.instance_vbo);
+    gl_.BindVertexArray(batch.vao);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
+    gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.ebo);
+    gl_.EnableVertexAttribArray(0);
+    gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    gl_.EnableVertexAttribArray(1);
+    gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                            reinterpret_cast<void*>(3 * sizeof(float)));
+    gl_.BindBuffer(GL_ARRAY_BUFFER, batch.instance_vbo);
+    for (unsigned column = 0; column < 4; ++column) {
+      gl_.EnableVertexAttribArray(2 + column);
+      gl_.VertexAttribPointer(2 + column, 4, GL_FLOAT, GL_FALSE, 16 * sizeof(float),
+                              reinterpret_cast<void*>(std::uintptr_t(4 * column) * sizeof(float)));
+      gl_.VertexAttribDivisor(2 + column, 1);
+    }
+    gl_.BindVertexArray(0);
+    return batch;
+  }
+
+  void ReleaseBatch(GpuBatch* batch) {
+    if (batch->vao == 0) return;
+    gl_.DeleteVertexArrays(1, &batch->vao);
+    gl_.DeleteBuffers(1, &batch->instance_vbo);
+    *batch = GpuBatch{};
+  }
+
+  // The frame's lamps in the world, in the order of the shaders' arrays.
+  void PlaceLamps(const RenderScene& scene) {
+    lamps_.clear();
+    const std::size_t count = std::min(scene.lights().size(), RenderScene::kMaxLights);
+    for (std::size_t i = 0; i < count; ++i) {
+      const SpotLight& light = scene.lights()[i];
+      lamps_.push_back({scene.LightPosition_W(i).cast<float>(),
+                        scene.LightDirection_W(i).normalized().cast<float>(), light.colour,
+                        float(light.outer_angle), float(light.range)});
+    }
+  }
+
   // Clears the current viewport (within the scissor, if on) and draws the scene into it.
   void DrawInViewport(const RenderScene& scene, const CameraPose& camera,
                       const DrawOptions& options, int width, int height) {
@@ -336,32 +553,43 @@ class RendererImpl {
     const Eigen::Matrix4f view_projection =
         ProjectionMatrix(camera, double(width) / double(height)) * ViewMatrix(camera);
 
-    SetWaterUniforms(mesh_program_, scene, camera, options.look);
-    gl_.UniformMatrix4fv(mesh_program_.Uniform("u_view_projection"), 1, GL_FALSE,
-                         view_projection.data());
     // Last added first: the scenes add the seabed before the vehicles on it, so drawing it last
-    // lets the depth test reject its pixels behind them before they are shaded.
+    // lets the depth test reject its pixels behind them before they are shaded. Objects outside
+    // the view are skipped; each one is drawn by the program that shades only the lamps that can
+    // reach it.
+    PlaceLamps(scene);
+    const Eigen::Vector3f eye = camera.eye_W.cast<float>();
+    const Eigen::Vector3f extinction = options.look.extinction.cwiseMax(0.0f);
+    const Eigen::Vector3f view_extinction =
+        extinction * float(std::clamp(camera.fog_scale, 0.0, 1.0));
+    programs_ready_.clear();
+    statistics_ = DrawStatistics{};
     for (auto it = scene.objects().rbegin(); it != scene.objects().rend(); ++it) {
       const RenderObject& object = *it;
       if (!object.visible || object.mesh >= meshes_.size()) continue;
       const GpuMesh& mesh = meshes_[object.mesh];
       Eigen::Matrix4d model = object.X_WO.matrix();
       model.block<3, 3>(0, 0) = object.X_WO.linear() * object.scale.asDiagonal();
+      const Eigen::Matrix4f model_f = model.cast<float>();
+      const Eigen::Vector3f centre = (model_f * mesh.bound.centre.homogeneous()).head<3>();
+      const float radius = mesh.bound.radius * float(object.scale.cwiseAbs().maxCoeff());
+      if (!SphereInFrustum(view_projection, centre, radius)) continue;
+      const Material& m = object.material;
+      const unsigned mask = LampMask(centre, radius, eye, extinction, view_extinction, m);
+      const GlProgram& program = MeshProgram(mask, false);
+      UseMeshProgram(program, scene, camera, options, view_projection);
       Eigen::Matrix4f normal_matrix = Eigen::Matrix4f::Identity();
       normal_matrix.block<3, 3>(0, 0) =
           (object.X_WO.linear() * object.scale.cwiseInverse().asDiagonal()).cast<float>();
-      const Eigen::Matrix4f model_f = model.cast<float>();
-      gl_.UniformMatrix4fv(mesh_program_.Uniform("u_model"), 1, GL_FALSE, model_f.data());
-      gl_.UniformMatrix4fv(mesh_program_.Uniform("u_normal_matrix"), 1, GL_FALSE,
-                           normal_matrix.data());
-      const Material& m = object.material;
-      gl_.Uniform3fv(mesh_program_.Uniform("u_albedo"), 1, m.albedo.data());
-      gl_.Uniform1f(mesh_program_.Uniform("u_specular"), m.specular);
-      gl_.Uniform1f(mesh_program_.Uniform("u_shininess"), std::max(m.shininess, 1.0f));
-      gl_.Uniform1f(mesh_program_.Uniform("u_emissive"), m.emissive);
+      gl_.UniformMatrix4fv(program.Uniform("u_model"), 1, GL_FALSE, model_f.data());
+      gl_.UniformMatrix4fv(program.Uniform("u_normal_matrix"), 1, GL_FALSE, normal_matrix.data());
+      SetMaterialUniforms(program, m);
       gl_.BindVertexArray(mesh.vao);
       gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+      ++statistics_.draw_calls;
     }
+
+    DrawInstanceBatches(scene, camera, options, view_projection, extinction, view_extinction);
 
     // The water behind everything, drawn where nothing else was (depth test at the far plane).
     SetWaterUniforms(background_program_, scene, camera, options.look);
@@ -386,6 +614,8 @@ class RendererImpl {
       gl_.DeleteBuffers(1, &m.ebo);
     }
     meshes_.clear();
+    for (GpuBatch& batch : batches_) ReleaseBatch(&batch);
+    batches_.clear();
   }
 
   void UploadNewMeshes(const RenderScene& scene) {
@@ -396,6 +626,13 @@ class RendererImpl {
     }
     while (meshes_.size() < scene.meshes().size()) {
       const MeshData& data = scene.meshes()[meshes_.size()];
+      GpuMesh mesh;
+      Eigen::AlignedBox3f box;
+      for (const Eigen::Vector3f& p : data.positions) box.extend(p);
+      if (!box.isEmpty()) mesh.bound.centre = box.center();
+      for (const Eigen::Vector3f& p : data.positions) {
+        mesh.bound.radius = std::max(mesh.bound.radius, (p - mesh.bound.centre).norm());
+      }
       std::vector<float> interleaved;
       interleaved.reserve(6 * data.positions.size());
       for (std::size_t i = 0; i < data.positions.size(); ++i) {
@@ -404,7 +641,6 @@ class RendererImpl {
         interleaved.insert(interleaved.end(), {data.positions[i].x(), data.positions[i].y(),
                                                data.positions[i].z(), n.x(), n.y(), n.z()});
       }
-      GpuMesh mesh;
       gl_.GenVertexArrays(1, &mesh.vao);
       gl_.GenBuffers(1, &mesh.vbo);
       gl_.GenBuffers(1, &mesh.ebo);
@@ -483,7 +719,7 @@ class RendererImpl {
     gl_.Uniform3fv(program.Uniform("u_downwelling"), 1, downwelling.data());
     const int count = int(std::min(scene.lights().size(), RenderScene::kMaxLights));
     float pos[12] = {}, dir[12] = {}, colour[12] = {}, cos_inner[4] = {}, cos_outer[4] = {},
-          range[4] = {};
+          cone_scale[4] = {}, range[4] = {};
     for (int i = 0; i < count; ++i) {
       const SpotLight& light = scene.lights()[std::size_t(i)];
       const Eigen::Vector3f p = scene.LightPosition_W(std::size_t(i)).cast<float>();
@@ -494,6 +730,7 @@ class RendererImpl {
         colour[3 * i + k] = light.colour[k];
       }
       cos_inner[i] = float(std::cos(light.inner_angle));
+      cone_scale[i] = 1.0f / std::max(cos_inner[i] - float(std::cos(light.outer_angle)), 1e-6f);
       cos_outer[i] = float(std::cos(light.outer_angle));
       range[i] = float(light.range);
     }
@@ -502,6 +739,7 @@ class RendererImpl {
     gl_.Uniform3fv(program.Uniform("u_light_dir"), 4, dir);
     gl_.Uniform3fv(program.Uniform("u_light_colour"), 4, colour);
     gl_.Uniform1fv(program.Uniform("u_light_cos_inner"), 4, cos_inner);
+    gl_.Uniform1fv(program.Uniform("u_light_cone_scale"), 4, cone_scale);
     gl_.Uniform1fv(program.Uniform("u_light_cos_outer"), 4, cos_outer);
     gl_.Uniform1fv(program.Uniform("u_light_range"), 4, range);
   }
@@ -572,7 +810,13 @@ class RendererImpl {
 
   GlApi gl_;
   int samples_;
-  GlProgram mesh_program_;
+  static constexpr unsigned kLightMasks = 1u << RenderScene::kMaxLights;
+  GlProgram mesh_programs_[2][kLightMasks];       // [instanced][light mask]
+  std::vector<const GlProgram*> programs_ready_;  // uniforms set for the current viewport
+  std::vector<LampInWorld> lamps_;
+  std::vector<GpuBatch> batches_;
+  std::vector<float> instance_data_;
+  DrawStatistics statistics_;
   GlProgram background_program_;
   GlProgram line_program_;
   std::vector<GpuMesh> meshes_;
@@ -607,5 +851,7 @@ void Renderer::DrawInset(const RenderScene& scene, const CameraPose& camera,
 }
 
 const internal::GlApi& Renderer::gl() const { return impl_->gl(); }
+
+const DrawStatistics& Renderer::last_draw() const { return impl_->statistics(); }
 
 }  // namespace avalon

@@ -41,6 +41,12 @@ struct DrawOptions {
   double time = 0;            ///< simulation time [s]; the marine snow drifts with it
 };
 
+/// What the last Draw or DrawInset call drew, after culling what is out of view.
+struct DrawStatistics {
+  int draw_calls = 0;  ///< mesh draw calls (the water, lines and particles not counted)
+  int instances = 0;   ///< copies drawn from the scene's instance batches
+};
+
 namespace internal {
 class RendererImpl;
 }
@@ -70,6 +76,8 @@ class Renderer {
                  int x, int y, int width, int height, unsigned target_framebuffer = 0);
 
   const internal::GlApi& gl() const;
+  /// What the last Draw or DrawInset drew.
+  const DrawStatistics& last_draw() const;
 
  private:
   std::unique_ptr<internal::RendererImpl> impl_;

@@ -16,7 +16,8 @@ RenderScene::RenderScene(const RenderScene& other)
       up_W_(other.up_W_),
       meshes_(other.meshes_),
       objects_(other.objects_),
-      lights_(other.lights_) {}
+      lights_(other.lights_),
+      batches_(other.batches_) {}
 
 RenderScene& RenderScene::operator=(const RenderScene& other) {
   if (this != &other) {
@@ -25,6 +26,7 @@ RenderScene& RenderScene::operator=(const RenderScene& other) {
     meshes_ = other.meshes_;
     objects_ = other.objects_;
     lights_ = other.lights_;
+    batches_ = other.batches_;
   }
   return *this;
 }
@@ -50,6 +52,25 @@ ObjectId RenderScene::AddObject(MeshId mesh, const Material& material,
   object.X_WO = X_WO;
   objects_.push_back(object);
   return objects_.size() - 1;
+}
+
+std::size_t RenderScene::AddInstanceBatch(MeshId mesh, const Material& material) {
+  if (mesh >= meshes_.size()) {
+    throw std::out_of_range("RenderScene::AddInstanceBatch: unknown mesh id");
+  }
+  InstanceBatch batch;
+  batch.mesh = mesh;
+  batch.material = material;
+  batches_.push_back(std::move(batch));
+  return batches_.size() - 1;
+}
+
+void RenderScene::SetInstances(std::size_t batch, const std::vector<Eigen::Isometry3f>& X_WO) {
+  std::vector<Eigen::Isometry3f>& poses = batches_.at(batch).X_WO;
+  poses.clear();
+  for (const Eigen::Isometry3f& X : X_WO) {
+    if (X.matrix().allFinite()) poses.push_back(X);
+  }
 }
 
 std::size_t RenderScene::AddSpotLight(const SpotLight& light) {

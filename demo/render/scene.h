@@ -48,6 +48,14 @@ struct SpotLight {
   double range = 25.0;        ///< distance at which the inverse-square falloff halves [m], > 0
 };
 
+/// Many copies of one mesh in one material, drawn with one instanced draw call: the instructor
+/// station's remote entities. Each copy is a rigid pose X_WO [m] (no scale).
+struct InstanceBatch {
+  MeshId mesh = 0;
+  Material material;
+  std::vector<Eigen::Isometry3f> X_WO;
+};
+
 /// The world's geometry for the renderer. The world may be z-up or y-up: up_W declares which.
 class RenderScene {
  public:
@@ -80,6 +88,13 @@ class RenderScene {
   void SetScale(ObjectId id, const Eigen::Vector3d& scale);
   void SetVisible(ObjectId id, bool visible);
 
+  /// A new, empty batch of copies of mesh. Throws std::out_of_range for an unknown mesh.
+  std::size_t AddInstanceBatch(MeshId mesh, const Material& material);
+  /// The copies' poses in W, replacing the last ones (none: nothing drawn). Non-finite poses
+  /// are left out. Never throws for a known batch (std::out_of_range otherwise).
+  void SetInstances(std::size_t batch, const std::vector<Eigen::Isometry3f>& X_WO);
+  const std::vector<InstanceBatch>& instance_batches() const { return batches_; }
+
   const Eigen::Vector3d& up_W() const { return up_W_; }
   const std::vector<MeshData>& meshes() const { return meshes_; }
   const std::vector<RenderObject>& objects() const { return objects_; }
@@ -97,6 +112,7 @@ class RenderScene {
   std::vector<MeshData> meshes_;
   std::vector<RenderObject> objects_;
   std::vector<SpotLight> lights_;
+  std::vector<InstanceBatch> batches_;
 };
 
 }  // namespace avalon
