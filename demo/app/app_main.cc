@@ -87,6 +87,7 @@ struct Options {
   std::string dis_address = "127.0.0.1";
   int dis_port = 3000;
   int exercise = 1;
+  int dis_max_entities = avalon::DisListenerSettings{}.max_entities;
   bool quiet = false;
   bool plots = false;
 };
@@ -155,6 +156,7 @@ class DisSender {
 avalon::DisListenerSettings ListenerSettings(const Options& o) {
   avalon::DisListenerSettings s;
   s.exercise_id = std::uint8_t(o.exercise);
+  s.max_entities = o.dis_max_entities;
   s.origin = kDisOrigin;
   s.udp = DisUdp(o);  // binds 0.0.0.0:port; joins the group when the address is multicast
   s.udp.receive = true;
@@ -657,6 +659,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--exercise", o.exercise, "DIS exercise ID")
       ->check(CLI::Range(1, 255))
+      ->capture_default_str();
+  app.add_option("--dis-max-entities", o.dis_max_entities,
+                 "instructor station: remote entities kept and drawn at once (more are counted "
+                 "and dropped)")
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   dis_view->excludes("--dis-send");
   CLI11_PARSE(app, argc, argv);

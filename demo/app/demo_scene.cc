@@ -57,20 +57,29 @@ DemoScene::DemoScene(const std::string& mesh_dir, double seabed_depth,
     scene_.SetPose(id, T * scene_.object(id).X_WO);
   }
 
-  // Extra models for an instructor station's remote entities, hidden until used.
-  const RenderObject dsrv = scene_.object(ids_.dsrv);
-  const RenderObject submarine = scene_.object(ids_.submarine);
-  const MeshId box = scene_.AddMesh(MakeBox(Eigen::Vector3f(2.0f, 1.0f, 1.0f)));
+  // Markers for an instructor station's remote entities beyond the first DSRV and submarine:
+  // low-poly ellipsoids filling the models' bounding boxes (mesh frame), and a box for others.
+  auto marker = [this](MeshId model) {
+    Eigen::AlignedBox3f box;
+    for (const Eigen::Vector3f& p : scene_.meshes()[model].positions) box.extend(p);
+    MeshData mesh = MakeEllipsoid(0.5f * box.sizes(), 12, 6);
+    for (Eigen::Vector3f& p : mesh.positions) p += box.center();
+    return scene_.AddMesh(std::move(mesh));
+  };
+  const RenderObject& dsrv = scene_.object(ids_.dsrv);
+  const RenderObject& submarine = scene_.object(ids_.submarine);
+  // The markers glow a little (as the seat ring does), so that a Ghost reads at range in the
+  // dim water whether or not a floodlight reaches it.
+  Material dsrv_paint = dsrv.material, hull = submarine.material;
+  dsrv_paint.emissive = hull.emissive = 0.4f;
+  const MeshId dsrv_marker = marker(dsrv.mesh), submarine_marker = marker(submarine.mesh);
   Material grey;
-  grey.albedo = {0.5f, 0.5f, 0.5f};
-  for (std::size_t i = 0; i < kRemotePerKind; ++i) {
-    remote_dsrvs_.push_back(scene_.AddObject(dsrv.mesh, dsrv.material));
-    remote_submarines_.push_back(scene_.AddObject(submarine.mesh, submarine.material));
-    remote_others_.push_back(scene_.AddObject(box, grey));
-  }
-  for (const auto* pool : {&remote_dsrvs_, &remote_submarines_, &remote_others_}) {
-    for (ObjectId id : *pool) scene_.SetVisible(id, false);
-  }
+  grey.albedo = {0.75f, 0.75f, 0.7f};
+  grey.emissive = 0.4f;
+  marker_batches_[0] = scene_.AddInstanceBatch(dsrv_marker, dsrv_paint);
+  marker_batches_[1] = scene_.AddInstanceBatch(submarine_marker, hull);
+  marker_batches_[2] =
+      scene_.AddInstanceBatch(scene_.AddMesh(MakeBox(Eigen::Vector3f(2.0f, 1.0f, 1.0f))), grey);
   Place(scene_.object(ids_.dsrv).X_WO, X_W_submarine);
 }
 
@@ -91,58 +100,38 @@ void DemoScene::HideVehicles() {
   scene_.SetVisible(ids_.lamps, false);
   scene_.SetVisible(ids_.submarine, false);
   scene_.SetVisible(ids_.seat_ring, false);
-  for (const auto* pool : {&remote_dsrvs_, &remote_submarines_, &remote_others_}) {
-    for (ObjectId id : *pool) scene_.SetVisible(id, false);
-  }
+  for (std::vector<Eigen::Isometry3f>& poses : marker_poses_) poses.clear();
+  for (std::size_t batch : marker_batches_) scene_.SetInstances(batch, {});
 }
 
 int DemoScene::PlaceRemote(const std::vector<RemoteEntity>& entities, const Eigen::Matrix3d& R_WN) {
   HideVehicles();
-  std::size_t dsrvs = 0, submarines = 0, others = 0;
-  int drawn = 0;
+  bool dsrv_shown = false, submarine_shown = false;
   for (const RemoteEntity& e : entities) {
-    const Eigen::Isometry3d X = [&] {
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      // R_NS → R_WS, then SNAME → mesh frame (FLU): diag(1, −1, −1).
-      pose.linear() = R_WN * e.R_NS * Eigen::Vector3d(1, -1, -1).asDiagonal();
-      pose.translation() = R_WN * e.position_ned;
-      return pose;
-    }();
-    if (e.type == kDsrvEntityType) {
-      if (dsrvs == 0) {
-        PlaceDsrvModel(X);
-        scene_.SetVisible(ids_.dsrv, true);
-        scene_.SetVisible(ids_.lamps, true);
-        ++dsrvs;
-      } else if (dsrvs <= kRemotePerKind) {
-        const ObjectId id = remote_dsrvs_[dsrvs++ - 1];
-        scene_.SetPose(id, X);
-        scene_.SetVisible(id, true);
-      } else {
-        continue;
-      }
-    } else if (e.type == kSubmarineEntityType) {
-      if (submarines == 0) {
-        PlaceSubmarine(&scene_, ids_, X);
-        scene_.SetVisible(ids_.submarine, true);
-        scene_.SetVisible(ids_.seat_ring, true);
-        submarine_pose_ = X;
-        ++submarines;
-      } else if (submarines <= kRemotePerKind) {
-        const ObjectId id = remote_submarines_[submarines++ - 1];
-        scene_.SetPose(id, X);
-        scene_.SetVisible(id, true);
-      } else {
-        continue;
-      }
-    } else if (others < kRemotePerKind) {
-      const ObjectId id = remote_others_[others++];
-      scene_.SetPose(id, X);
-      scene_.SetVisible(id, true);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    // R_NS → R_WS, then SNAME → mesh frame (FLU): diag(1, −1, −1).
+    X.linear() = R_WN * e.R_NS * Eigen::Vector3d(1, -1, -1).asDiagonal();
+    X.translation() = R_WN * e.position_ned;
+    if (e.type == kDsrvEntityType && !dsrv_shown) {
+      PlaceDsrvModel(X);
+      scene_.SetVisible(ids_.dsrv, true);
+      scene_.SetVisible(ids_.lamps, true);
+      dsrv_shown = true;
+    } else if (e.type == kSubmarineEntityType && !submarine_shown) {
+      PlaceSubmarine(&scene_, ids_, X);
+      scene_.SetVisible(ids_.submarine, true);
+      scene_.SetVisible(ids_.seat_ring, true);
+      submarine_pose_ = X;
+      submarine_shown = true;
     } else {
-      continue;
+      const int kind = e.type == kDsrvEntityType ? 0 : e.type == kSubmarineEntityType ? 1 : 2;
+      marker_poses_[kind].push_back(X.cast<float>());
     }
-    ++drawn;
+  }
+  int drawn = int(dsrv_shown) + int(submarine_shown);
+  for (int kind = 0; kind < 3; ++kind) {
+    scene_.SetInstances(marker_batches_[kind], marker_poses_[kind]);
+    drawn += int(scene_.instance_batches()[marker_batches_[kind]].X_WO.size());
   }
   return drawn;
 }

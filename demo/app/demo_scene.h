@@ -1,6 +1,7 @@
 // The demo's render scene: the docking scene of demo/render (seabed, submarine, DSRV, tower,
 // floodlights) laid out on the scenario's seabed, the vehicles placed from the simulation, and
-// a pool of extra vehicle models for the remote entities an instructor station draws.
+// low-poly markers, drawn as instance batches, for the many remote entities an instructor station
+// draws.
 #pragma once
 
 #include <cstddef>
@@ -23,9 +24,6 @@ RemoteEntityRow MakeRemoteEntityRow(const RemoteEntity& entity, const Ghost* gho
 
 class DemoScene {
  public:
-  /// Remote entities of each kind (DSRV, submarine, other) drawn at once.
-  static constexpr std::size_t kRemotePerKind = 6;
-
   /// Builds the scene from mesh_dir (primitives for missing meshes) around the submarine at mesh
   /// pose X_W_submarine, with the seabed's top at seabed_depth [m] below the surface (world z up,
   /// the surface at z = 0). Throws ConfigError if a mesh file exists but cannot be read.
@@ -35,8 +33,10 @@ class DemoScene {
   /// Places the DSRV (with its lamps) and the submarine at their mesh-frame poses in W.
   void Place(const Eigen::Isometry3d& X_W_dsrv, const Eigen::Isometry3d& X_W_submarine);
   /// Instructor station: shows the remote entities (poses in NED, R_WN the NED axes in W) instead
-  /// of local vehicles: DSRVs as the DSRV (the first one carries the floodlights), submarines as
-  /// the submarine, anything else as a grey box. Returns how many are drawn.
+  /// of local vehicles: the first DSRV as the DSRV (with the floodlights) and the first
+  /// submarine as the submarine; every other one as a low-poly marker of its kind's size (an
+  /// ellipsoid for DSRVs and submarines, a grey box for anything else), all markers of a kind in
+  /// one instanced draw. Returns how many are drawn: all of them.
   int PlaceRemote(const std::vector<RemoteEntity>& entities, const Eigen::Matrix3d& R_WN);
   /// Hides every vehicle (before anything has been received).
   void HideVehicles();
@@ -55,7 +55,9 @@ class DemoScene {
   RenderScene scene_;
   DockingSceneIds ids_;
   bool used_primitives_ = false;
-  std::vector<ObjectId> remote_dsrvs_, remote_submarines_, remote_others_;
+  // Instance batches of markers: DSRVs, submarines, others; and their poses this frame.
+  std::size_t marker_batches_[3] = {0, 0, 0};
+  std::vector<Eigen::Isometry3f> marker_poses_[3];
   Eigen::Isometry3d dsrv_pose_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d submarine_pose_ = Eigen::Isometry3d::Identity();
 };

@@ -135,25 +135,42 @@ void DrawInstruments(const InstrumentPanel& p, float scale, float top) {
   ImGui::End();
 }
 
+// Rows of the instructor station's table in sight at once (the rest scroll).
+constexpr int kInstructorRows = 10;
+
 // The instructor station: each remote entity's Entity State fields, nothing DIS did not send.
 void DrawInstructorStation(const InstrumentPanel& p, float scale, float top) {
   if (BeginCornerPanel("Instructor station", scale, top)) {
     ImGui::TextColored(ImVec4(0.6f, 0.9f, 1.0f, 1), "INSTRUCTOR STATION");
     ImGui::SameLine();
     ImGui::TextColored(kOff, "t %.1f s   %zu remote", p.sim_time, p.remote_entities.size());
-    for (std::size_t i = 0; i < p.remote_entities.size(); ++i) {
+    // One row per entity in a scrolling table of at most kInstructorRows rows: the clipper
+    // lays out only the rows in sight, so a thousand entities cost what a dozen do.
+    const int rows = int(p.remote_entities.size());
+    if (rows > 0) {
       ImGui::Separator();
-      ImGui::PushID(int(i));
-      if (ImGui::BeginTable("entity", 2, ImGuiTableFlags_SizingFixedFit)) {
-        for (const auto& [label, value] : RemoteEntityFields(p.remote_entities[i])) {
-          ImGui::TableNextColumn();
-          ImGui::TextColored(kOff, "%s", label.c_str());
-          ImGui::TableNextColumn();
-          ImGui::TextUnformatted(value.c_str());
+      const float row_height = ImGui::GetTextLineHeightWithSpacing();
+      const float height = row_height * float(std::min(rows, kInstructorRows) + 1) + 4 * scale;
+      const ImGuiTableFlags flags = ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY |
+                                    ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV;
+      const auto header = RemoteEntityFields(p.remote_entities.front());
+      if (ImGui::BeginTable("entities", int(header.size()), flags, ImVec2(0, height))) {
+        ImGui::TableSetupScrollFreeze(0, 1);
+        for (const auto& field : header) ImGui::TableSetupColumn(field.first.c_str());
+        ImGui::TableHeadersRow();
+        ImGuiListClipper clipper;
+        clipper.Begin(rows, row_height);
+        while (clipper.Step()) {
+          for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+            ImGui::TableNextRow();
+            for (const auto& field : RemoteEntityFields(p.remote_entities[std::size_t(i)])) {
+              ImGui::TableNextColumn();
+              ImGui::TextUnformatted(field.second.c_str());
+            }
+          }
         }
         ImGui::EndTable();
       }
-      ImGui::PopID();
     }
     ImGui::Separator();
     ImGui::TextColored(kOff, "Unknown (not in an Entity State PDU):");

@@ -26,3 +26,14 @@ avalon_add_benchmark(render_benchmark ${PROJECT_SOURCE_DIR}/tests/benchmarks/ren
 if(TARGET render_benchmark)
   target_link_libraries(render_benchmark PRIVATE avalon_render)
 endif()
+
+# The instructor station's thousand Ghosts, drawn (the scene of demo/app) and timed.
+if(TARGET avalon_demo_app)
+  avalon_add_test(instructor_station_test SOURCES instructor_station_test.cc
+    LIBS avalon_demo_app)
+  avalon_add_benchmark(instructor_benchmark
+    ${PROJECT_SOURCE_DIR}/tests/benchmarks/instructor_benchmark.cc)
+  if(TARGET instructor_benchmark)
+    target_link_libraries(instructor_benchmark PRIVATE avalon_demo_app)
+  endif()
+endif()

@@ -23,11 +23,13 @@
 namespace avalon {
 
 struct DisListenerSettings {
-  std::uint8_t exercise_id = 1;       ///< PDUs of other exercises are ignored
-  GeodeticOrigin origin;              ///< of this station's NED frame
-  UdpSettings udp;                    ///< where to listen (its destination is not used)
-  GhostSettings ghost;                ///< timeout and blending
-  int max_entities = 256;             ///< Ghosts kept; updates for more are counted and dropped
+  std::uint8_t exercise_id = 1;  ///< PDUs of other exercises are ignored
+  GeodeticOrigin origin;         ///< of this station's NED frame
+  UdpSettings udp;               ///< where to listen (its destination is not used)
+  GhostSettings ghost;           ///< timeout and blending
+  /// Ghosts kept; updates for more are counted and dropped. The default holds a fleet of a
+  /// thousand vehicles (docs/dis.md) twice over.
+  int max_entities = 2048;
   int max_datagrams_per_poll = 1024;  ///< bounds the work of one Poll under a flood
   /// Ignore PDUs from this site and application (this node's own publisher), when set.
   bool ignore_own = false;
