@@ -29,6 +29,7 @@ constexpr double kThrusterMaxThrust = 400 * 4.4482216;  // 400 lbf [SRC Z93, con
 constexpr double kFoot = 0.3048;
 constexpr double kBallastMass = 1905.0;          // variable ballast [SRC]
 constexpr double kMercury = 1500.0, kBG = 0.20;  // [ASM]
+constexpr double kListMercury = 6000.0;          // athwartships trim [ASM]
 
 // Hull profile [ASM]: elliptical nose over [5.5, 7.5], parallel body, cone to 0.6 m at −7.5.
 double Radius(double x) {
@@ -102,19 +103,23 @@ TEST(DsrvDerivation, MassesMakeItNeutralWithItsCgAtTheStatedBg) {
   ExpectClose(v.model.hydrostatics.displaced_volume, kDisplacement / kRho, "volume");
   const BallastTank* ballast = nullptr;
   const TrimSystem* trim = nullptr;
+  const TrimSystem* list = nullptr;
   for (const auto& e : v.effectors) {
     if (auto* b = dynamic_cast<const BallastTank*>(e.get())) ballast = b;
-    if (auto* t = dynamic_cast<const TrimSystem*>(e.get())) trim = t;
+    if (auto* t = dynamic_cast<const TrimSystem*>(e.get())) (t->name() == "list" ? list : trim) = t;
   }
-  ASSERT_TRUE(ballast && trim);
+  ASSERT_TRUE(ballast && trim && list);
   ExpectClose(ballast->settings().capacity, kBallastMass / kRho, "capacity");
+  ExpectClose(trim->settings().mass, kMercury, "trim mercury");
+  ExpectClose(list->settings().mass, kListMercury, "list mercury");
   const double water = kRho * ballast->volume();
   EXPECT_NEAR(water, kBallastMass / 2, 0.1);
-  EXPECT_NEAR(v.model.mass.mass + water + trim->settings().mass, kDisplacement, 0.1);
-  const double z_total = (v.model.mass.mass * v.model.mass.center_of_gravity.z() +
-                          water * ballast->settings().position.z() +
-                          kMercury * trim->settings().forward_position.z()) /
-                         kDisplacement;
+  EXPECT_NEAR(v.model.mass.mass + water + kMercury + kListMercury, kDisplacement, 0.1);
+  const double z_total =
+      (v.model.mass.mass * v.model.mass.center_of_gravity.z() +
+       water * ballast->settings().position.z() + kMercury * trim->settings().forward_position.z() +
+       kListMercury * list->settings().forward_position.z()) /
+      kDisplacement;
   EXPECT_NEAR(z_total, kBG, 1e-4);
   // Sea valve: Z93's maximum flood rate (50 lb/s) at the 610 m rescue depth.
   const double flow = 50 * 0.45359237 / kRho;

@@ -26,26 +26,29 @@ Vector3 LinearMomentum_W(const HydrodynamicsAction& action) {
   return action.state().R_WS * p_S.head<3>();
 }
 
-TEST(MassChange, TrimTransferOnAFreeFloatingDsrvKeepsItsLinearMomentum) {
+// A trim system of `mass` between `first` and `second` on the DSRV's dry body, its whole liquid
+// moved to `first` in one substep.
+void ExpectTrimTransferKeepsLinearMomentum(const Vector3& first, const Vector3& second,
+                                           double mass) {
   // The DSRV without damping, neutrally buoyant with the buoyancy at the mean CG, tumbling and
-  // moving: a free body. Half its 1500 kg of mercury goes forward 12 m in one substep, moving the
-  // CG by 0.24 m. No outside force acts, so p = m(v_O + ω × r_g) + p_A must not change; keeping
-  // ν instead would change it by m ω × Δr_g (1.6e3 kg·m/s here, 4 % of p). The substep is 1 ns so
+  // moving: a free body. Half the liquid goes to the first tank in one substep, moving the CG by
+  // more than 0.2 m. No outside force acts, so p = m(v_O + ω × r_g) + p_A must not change; keeping
+  // ν instead would change it by m ω × Δr_g (a few % of p). The substep is 1 ns so
   // that the weight–buoyancy couple and the rotation over it change p by < 1e-12 of itself: what
   // is left is the transfer. Tolerance 1e-9 of |p|.
   VehicleModel model = LoadVehicleModel(std::string(AVALON_ASSETS_DIR) + "/vehicles/dsrv.toml");
   model.terms.clear();
   model.cross_flow.stations.clear();
   TrimSystemSettings trim_settings;
-  trim_settings.forward_position = Vector3(6.0, 0.0, 0.9);
-  trim_settings.aft_position = Vector3(-6.0, 0.0, 0.9);
-  trim_settings.mass = 1500.0;
+  trim_settings.forward_position = first;
+  trim_settings.aft_position = second;
+  trim_settings.mass = mass;
   trim_settings.max_transfer_rate = 1e15;  // the whole transfer in one substep
   const double total = model.mass.mass + trim_settings.mass;
   model.hydrostatics.displaced_volume = total / testing::kRho;
-  model.hydrostatics.center_of_buoyancy =
-      (model.mass.mass * model.mass.center_of_gravity + trim_settings.mass * Vector3(0, 0, 0.9)) /
-      total;
+  model.hydrostatics.center_of_buoyancy = (model.mass.mass * model.mass.center_of_gravity +
+                                           trim_settings.mass * 0.5 * (first + second)) /
+                                          total;
 
   TestWorld world;
   auto& action = world.AddVehicle(model, Vector3(0, 0, 100), {}, 3.0);
@@ -66,6 +69,16 @@ TEST(MassChange, TrimTransferOnAFreeFloatingDsrvKeepsItsLinearMomentum) {
       << "before " << before.transpose() << ", after " << after.transpose();
   // The angular velocity took up the change: the body turns about its new CG.
   EXPECT_GT((action.state().nu_r.tail<3>() - nu.tail<3>()).norm(), 1e-3);
+}
+
+TEST(MassChange, TrimTransferOnAFreeFloatingDsrvKeepsItsLinearMomentum) {
+  // The fore-and-aft system (dsrv.toml, "trim"): 750 kg moved 12 m forward, the CG 0.30 m.
+  ExpectTrimTransferKeepsLinearMomentum(Vector3(6.0, 0.0, 0.9), Vector3(-6.0, 0.0, 0.9), 1500.0);
+}
+
+TEST(MassChange, ListTransferOnAFreeFloatingDsrvKeepsItsLinearMomentum) {
+  // The athwartships system (dsrv.toml, "list"): 3000 kg moved 3 m to starboard, the CG 0.26 m.
+  ExpectTrimTransferKeepsLinearMomentum(Vector3(0.0, 1.5, 0.6), Vector3(0.0, -1.5, 0.6), 6000.0);
 }
 
 // A neutral sphere of 0.5 m without drag, a tank at its centre: nothing but the flooding acts on

@@ -413,31 +413,52 @@ TEST(Dsrv, SurfacesWhenItPumpsOutItsBallastAndFloatsAtItsArchimedesDraft) {
   EXPECT_LT(rig.state().nu.head<3>().norm(), 0.05);
 }
 
-TEST(Dsrv, TrimsTo45DegreesAsMomentOverRightingMomentPredicts) {
+// The DSRV at rest with one trim system commanded to the share that puts its CG under the CB at
+// 45° (x_G = −z_G for trim, y_G = z_G for list; the vehicle rests with the CG–CB line vertical):
+// the attitude it settles at is the one the first moments predict, the other angle stays level.
+void ExpectTrimSystemHolds45Degrees(const std::string& name, int axis) {
   Vehicle vehicle = LoadVehicle(kVehicles + "dsrv.toml");
   VehicleRig rig(std::move(vehicle));
-  auto& trim = rig.vehicle().Get<TrimSystem>("trim");
+  auto& trim = rig.vehicle().Get<TrimSystem>(name);
   const auto& ballast = rig.vehicle().Get<BallastTank>("ballast");
   const VehicleModel& model = rig.action().model();
-  // Total first moment of mass about the CB (O) for a forward share f, and the share for 45°:
-  // the vehicle rests with its CG below its CB, tan θ = −x_G/z_G.
-  const TrimSystemSettings& ts = trim.settings();
+  // Total first moment of mass about the CB (O) for a share f of this system, the others as
+  // they start.
   const double water = 1025 * ballast.volume();
-  const Vector3 fixed_moment =
+  Vector3 fixed_moment =
       model.mass.mass * model.mass.center_of_gravity + water * ballast.settings().position;
+  for (int i = 0; i < rig.action().effector_count(); ++i) {
+    const auto* other = dynamic_cast<const TrimSystem*>(&rig.action().effector(i));
+    if (other && other != &trim) fixed_moment += other->MassMoment();
+  }
+  const TrimSystemSettings& ts = trim.settings();
   auto moment = [&](double f) {
     return fixed_moment + ts.mass * (f * ts.forward_position + (1 - f) * ts.aft_position);
   };
-  // x_G/z_G = 1 ⇒ solve for f (linear in f).
-  const Vector3 m0 = moment(0), m1 = moment(1);
-  const double f45 = (m0.z() - m0.x()) / ((m1.x() - m0.x()) - (m1.z() - m0.z()));
+  // |first moment along `axis`| = z first moment ⇒ solve for f (linear in f).
+  const Vector3 m0 = moment(0.5), m1 = moment(1);
+  const double f45 = 0.5 + 0.5 * (m0.z() - std::abs(m0[axis])) /
+                               (std::abs(m1[axis]) - std::abs(m0[axis]) - (m1.z() - m0.z()));
   ASSERT_GT(f45, 0.5);
   ASSERT_LT(f45, 1.0);
   trim.SetForwardFraction(f45);
   rig.Run(600, 0.02);
   EXPECT_NEAR(trim.forward_fraction(), f45, 1e-9);
-  EXPECT_NEAR(rig.state().attitude().pitch / kDeg, -45.0, 1.0);  // forward-heavy: bow down
-  EXPECT_NEAR(rig.state().attitude().roll, 0, 0.5 * kDeg);
+  if (axis == 0) {
+    EXPECT_NEAR(rig.state().attitude().pitch / kDeg, -45.0, 1.0);  // forward-heavy: bow down
+    EXPECT_NEAR(rig.state().attitude().roll, 0, 0.5 * kDeg);
+  } else {
+    EXPECT_NEAR(rig.state().attitude().roll / kDeg, 45.0, 1.0);  // starboard-heavy: to starboard
+    EXPECT_NEAR(rig.state().attitude().pitch, 0, 0.5 * kDeg);
+  }
+}
+
+TEST(Dsrv, TrimsTo45DegreesAsMomentOverRightingMomentPredicts) {
+  ExpectTrimSystemHolds45Degrees("trim", 0);
+}
+
+TEST(Dsrv, ListsTo45DegreesAsMomentOverRightingMomentPredicts) {
+  ExpectTrimSystemHolds45Degrees("list", 1);
 }
 
 }  // namespace

@@ -178,6 +178,8 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, AssetScenario,
                          testing::Values("aligned_approach.toml", "cross_current.toml",
                                          "hard_landing.toml", "hull_collision.toml",
                                          "listed_30deg.toml", "listed_30deg_athwartships.toml",
+                                         "listed_45deg.toml", "listed_55deg.toml",
+                                         "listed_45deg_trimmed_45deg.toml", "trimmed_45deg.toml",
                                          "misaligned_10deg.toml", "moving_target.toml",
                                          "release_and_depart.toml", "rim_gap_5cm.toml"));
 
@@ -260,12 +262,59 @@ TEST(DockingScenario, HalfKnotCrossCurrentStillSealsUnderTheAutopilot) {
   EXPECT_FALSE(r.hard_landing);
 }
 
-TEST(DockingScenario, ThirtyDegreeListBeyondTheTrimFailsWithTheReason) {
-  // dsrv.toml has a fore-and-aft trim only: a list cannot be matched, and the run says so.
-  const ScenarioSummary r = RunScenario("listed_30deg.toml");
+// Listed and trimmed up to the real DSRV's 45 deg (docs/references.md §3.1), the DSRV lands along
+// the submarine's axis with its trim matching the seat, and seals.
+struct TiltedSeat {
+  const char* file;
+  double list_deg, trim_deg;
+};
+
+class TiltedSeatScenario : public testing::TestWithParam<TiltedSeat> {};
+
+TEST_P(TiltedSeatScenario, IsMatedAlongTheSubmarinesAxisUsingTrim) {
+  const TiltedSeat c = GetParam();
+  ScenarioRunner runner(LoadScenario(kScenarios + c.file));
+  runner.Run();
+  const ScenarioSummary r = runner.Summary();
+  EXPECT_GT(r.phase_times[int(MatingPhase::kSealed)], 0) << r.mating_failure;
+  EXPECT_FALSE(r.mating_failed) << r.mating_failure;
+  EXPECT_FALSE(r.hard_landing);
+  const EulerAngles a = runner.dsrv_state().attitude();
+  // The trim holds the seat's list and trim; the heading stays the submarine's (0 deg).
+  EXPECT_NEAR(a.roll, c.list_deg * M_PI / 180, 0.5 * M_PI / 180);
+  EXPECT_NEAR(a.pitch, c.trim_deg * M_PI / 180, 0.5 * M_PI / 180);
+  EXPECT_NEAR(a.yaw, 0, 1.0 * M_PI / 180);
+  EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
+  // Nothing else of the DSRV touched the boat on the way down.
+  EXPECT_GE(r.min_clearance, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(ListAndTrim, TiltedSeatScenario,
+                         testing::Values(TiltedSeat{"listed_30deg.toml", 30, 0},
+                                         TiltedSeat{"listed_45deg.toml", 45, 0},
+                                         TiltedSeat{"trimmed_45deg.toml", 0, -45}));
+
+TEST(DockingScenario, ListBeyondTheTrimIsRefusedWithTheReason) {
+  // 55 deg of list, past the athwartships trim's 50.6 deg: the guidance says so and never puts
+  // the skirt down on one edge.
+  const ScenarioSummary r = RunScenario("listed_55deg.toml");
   EXPECT_TRUE(r.mating_failed);
-  EXPECT_NE(r.mating_failure.find("list 30.0 deg"), std::string::npos) << r.mating_failure;
-  EXPECT_LT(r.phase_times[int(MatingPhase::kContact)], 0);  // never put down on one edge
+  EXPECT_NE(r.mating_failure.find("landing refused"), std::string::npos) << r.mating_failure;
+  EXPECT_NE(r.mating_failure.find("list 55.0 deg"), std::string::npos) << r.mating_failure;
+  EXPECT_NE(r.mating_failure.find("reach (list 50.6 deg"), std::string::npos) << r.mating_failure;
+  EXPECT_LT(r.phase_times[int(MatingPhase::kContact)], 0);
+  EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(DockingScenario, ListAndTrimTogetherBeyondTheTrimAreRefusedWithTheReason) {
+  // 45 deg each is within reach alone, not together: listed 43.5 deg (45 less the capture
+  // margin), the fore-and-aft trim reaches atan(1.216 cos 43.5 deg) = 41.4 deg.
+  const ScenarioSummary r = RunScenario("listed_45deg_trimmed_45deg.toml");
+  EXPECT_TRUE(r.mating_failed);
+  EXPECT_NE(r.mating_failure.find("trim 45.0 deg"), std::string::npos) << r.mating_failure;
+  EXPECT_NE(r.mating_failure.find("trim 41.4 deg at this list"), std::string::npos)
+      << r.mating_failure;
+  EXPECT_LT(r.phase_times[int(MatingPhase::kContact)], 0);
   EXPECT_GT(r.min_clearance, 0.0);
 }
 

@@ -23,6 +23,13 @@ TrimController::TrimController(std::vector<TrimSystem*> trims, const VehicleStat
   const double mass0 = std::max(1.0, s0.mass);
   roll_authority_ = bg > 0 ? std::atan(dy / mass0 / bg) : 0.5 * M_PI;
   pitch_authority_ = bg > 0 ? std::atan(dx / mass0 / bg) : 0.5 * M_PI;
+  bg_ = bg;
+  reach_x_ = dx / mass0;
+}
+
+double TrimController::PitchAuthorityAt(double roll) const {
+  if (!(bg_ > 0)) return 0.5 * M_PI;
+  return std::atan(reach_x_ * std::cos(roll) / bg_);
 }
 
 bool TrimController::Has(std::string_view name) const {
@@ -52,7 +59,18 @@ void TrimController::Update(double dt, const VehicleState& s, double roll_target
   // Slow next to the trim's transfer rate and the roll period, so the loop does not hunt.
   constexpr double kTrimIntegralTime = 60.0;  // [s]
   constexpr double kTrimIntegralLimit = 0.1;  // [rad]
-  integral_ += dt / kTrimIntegralTime * Eigen::Vector2d(e_roll, e_pitch);
+  // A split within this of its command counts as reached: 1.5 kg of the 1500 kg fore-and-aft
+  // mercury, a tenth of a degree of trim.
+  constexpr double kTrimSettledFraction = 1e-3;
+  // Conditional integration (anti-windup): only while every trim system has reached its commanded
+  // split. While the mercury is still on its way the error is the transfer's lag, which the
+  // feed-forward already answers; integrating it overshot a 30 deg list by 5 deg.
+  bool slewing = false;
+  for (const TrimSystem* trim : trims_) {
+    slewing = slewing || std::abs(trim->target_forward_fraction() - trim->forward_fraction()) >
+                             kTrimSettledFraction;
+  }
+  if (!slewing) integral_ += dt / kTrimIntegralTime * Eigen::Vector2d(e_roll, e_pitch);
   integral_ = integral_.cwiseMax(-kTrimIntegralLimit).cwiseMin(kTrimIntegralLimit);
   const Eigen::Vector2d want =
       TrimFeedForward(bg, roll_target + integral_.x(), pitch_target + integral_.y());

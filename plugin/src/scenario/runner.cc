@@ -9,6 +9,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "avalon/actuators/ballast.h"
 #include "avalon/actuators/propulsor.h"
 #include "avalon/actuators/thruster.h"
 #include "avalon/actuators/trim.h"
@@ -149,7 +150,30 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
                       "the DSRV has no thrusters for the autopilot");
   }
   autopilot_ = std::make_unique<Autopilot>(sc.autopilot, ThrustAllocator(channels));
-  trim_ = std::make_unique<TrimController>(std::move(trims), action.state());
+  // The trim's reach needs the vehicle's mass and CG with its liquids aboard: before the first
+  // substep, state() holds the dry body only (its CG 0.14 m higher on the DSRV, which made the
+  // reach look larger than it is).
+  VehicleState loaded = action.state();
+  {
+    const MassProperties& dry = action.model().mass;
+    double mass = dry.mass;
+    Vector3 moment = dry.mass * dry.center_of_gravity;
+    for (int i = 0; i < action.effector_count(); ++i) {
+      const Effector& e = action.effector(i);
+      if (auto* trim = dynamic_cast<const TrimSystem*>(&e)) {
+        mass += trim->settings().mass;
+        moment += trim->MassMoment();
+      }
+      if (auto* tank = dynamic_cast<const BallastTank*>(&e)) {
+        const double water = sc.water.density * tank->volume();
+        mass += water;
+        moment += water * tank->settings().position;
+      }
+    }
+    loaded.mass = mass;
+    loaded.center_of_gravity = moment / mass;
+  }
+  trim_ = std::make_unique<TrimController>(std::move(trims), loaded);
 
   // Timeline names must exist on this vehicle.
   for (const TimelineEntry& e : sc.timeline) {
@@ -283,14 +307,17 @@ void ScenarioRunner::ApplyTimeline() {
         // What the DSRV must match: the seat's tilt as roll and pitch at its landing heading.
         const double list = std::abs(seat.attitude.roll), trim = std::abs(seat.attitude.pitch);
         const double margin = autopilot_->settings().capture_attitude;
-        if (list > trim_->roll_authority() + margin || trim > trim_->pitch_authority() + margin) {
+        // Listed, the trim reaches less far (TrimController::PitchAuthorityAt); the list within
+        // the capture margin is taken at its most favourable.
+        const double trim_reach = trim_->PitchAuthorityAt(std::max(0.0, list - margin));
+        if (list > trim_->roll_authority() + margin || trim > trim_reach + margin) {
           // Beyond the trim system: do not land on one edge of the skirt; hold over the seat.
           m.refused = true;
           std::snprintf(m.refusal.data(), m.refusal.size(),
                         "landing refused: submarine list %.1f deg, trim %.1f deg exceed the trim "
-                        "system's reach (list %.1f deg, trim %.1f deg)",
+                        "systems' reach (list %.1f deg; trim %.1f deg at this list)",
                         list * kRadToDeg, trim * kRadToDeg, trim_->roll_authority() * kRadToDeg,
-                        trim_->pitch_authority() * kRadToDeg);
+                        trim_reach * kRadToDeg);
           const Vector3 hover =
               seat.center_ned + autopilot_->settings().standoff * 2 * seat.normal_ned;
           const VehicleState& s = dsrv_state();

@@ -99,7 +99,8 @@ void ReadSubmarine(const ConfigTable& t, const std::filesystem::path& directory,
   sub->attitude.pitch = Angle(t, "trim_deg", 0);
   sub->attitude.yaw = Angle(t, "heading_deg", 0);
   if (std::abs(sub->attitude.roll) > 0.5 * M_PI) t.Fail("list_deg", "must be within [-90, 90]");
-  if (std::abs(sub->attitude.pitch) >= 0.25 * M_PI) t.Fail("trim_deg", "must be within (-45, 45)");
+  // Up to 60 deg: past the DSRV's 45 deg, so that a scenario can show the refusal.
+  if (std::abs(sub->attitude.pitch) > M_PI / 3) t.Fail("trim_deg", "must be within [-60, 60]");
   sub->model.time_constant = t.GetPositive("time_constant", sub->model.time_constant);
   sub->model.max_speed = t.GetNonNegative("max_speed", sub->model.max_speed);
   sub->model.max_yaw_rate = Angle(t, "max_yaw_rate_deg", sub->model.max_yaw_rate);

@@ -39,6 +39,10 @@ class TrimController {
   /// CG is not below the CB.
   double roll_authority() const { return roll_authority_; }
   double pitch_authority() const { return pitch_authority_; }
+  /// Largest trim angle [rad] the trim systems can hold at a list `roll` [rad]: listed, the CG
+  /// must move further along the hull for the same pitch (TrimFeedForward: x_G = −BG·tan θ/cos φ),
+  /// so the reach shrinks to atan(tan(pitch_authority)·cos φ). π/2 when the CG is not below the CB.
+  double PitchAuthorityAt(double roll) const;
 
   /// One substep of `dt` [s] with the autopilot on: commands every trim system towards the CG
   /// that holds `roll_target`, `pitch_target` [rad]. Never throws or allocates.
@@ -51,6 +55,8 @@ class TrimController {
   std::vector<double> manual_;
   double roll_authority_ = 0;   // largest list the trim can hold [rad]
   double pitch_authority_ = 0;  // largest trim angle [rad]
+  double bg_ = 0;               // the CG's height below the CB at the start [m]
+  double reach_x_ = 0;          // largest CG shift along the hull [m]
   Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();
 };
 
