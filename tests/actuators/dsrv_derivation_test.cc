@@ -29,7 +29,7 @@ constexpr double kThrusterMaxThrust = 400 * 4.4482216;  // 400 lbf [SRC Z93, con
 constexpr double kFoot = 0.3048;
 constexpr double kBallastMass = 1905.0;          // variable ballast [SRC]
 constexpr double kMercury = 1500.0, kBG = 0.20;  // [ASM]
-constexpr double kListMercury = 6000.0;          // athwartships trim [ASM]
+constexpr double kListMercury = 5000.0;          // athwartships trim [ASM]
 
 // Hull profile [ASM]: elliptical nose over [5.5, 7.5], parallel body, cone to 0.6 m at −7.5.
 double Radius(double x) {

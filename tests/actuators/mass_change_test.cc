@@ -72,13 +72,13 @@ void ExpectTrimTransferKeepsLinearMomentum(const Vector3& first, const Vector3& 
 }
 
 TEST(MassChange, TrimTransferOnAFreeFloatingDsrvKeepsItsLinearMomentum) {
-  // The fore-and-aft system (dsrv.toml, "trim"): 750 kg moved 12 m forward, the CG 0.30 m.
+  // The fore-and-aft system (dsrv.toml, "trim"): 750 kg moved 12 m forward, the CG 0.29 m.
   ExpectTrimTransferKeepsLinearMomentum(Vector3(6.0, 0.0, 0.9), Vector3(-6.0, 0.0, 0.9), 1500.0);
 }
 
 TEST(MassChange, ListTransferOnAFreeFloatingDsrvKeepsItsLinearMomentum) {
-  // The athwartships system (dsrv.toml, "list"): 3000 kg moved 3 m to starboard, the CG 0.26 m.
-  ExpectTrimTransferKeepsLinearMomentum(Vector3(0.0, 1.5, 0.6), Vector3(0.0, -1.5, 0.6), 6000.0);
+  // The athwartships system (dsrv.toml, "list"): 2500 kg moved 3.2 m to starboard, the CG 0.23 m.
+  ExpectTrimTransferKeepsLinearMomentum(Vector3(0.0, 1.6, 0.6), Vector3(0.0, -1.6, 0.6), 5000.0);
 }
 
 // A neutral sphere of 0.5 m without drag, a tank at its centre: nothing but the flooding acts on

@@ -174,14 +174,13 @@ TEST_P(AssetScenario, MeetsItsOwnCriteria) {
   EXPECT_TRUE(r.passed) << text.str();
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, AssetScenario,
-                         testing::Values("aligned_approach.toml", "cross_current.toml",
-                                         "hard_landing.toml", "hull_collision.toml",
-                                         "listed_30deg.toml", "listed_30deg_athwartships.toml",
-                                         "listed_45deg.toml", "listed_55deg.toml",
-                                         "listed_45deg_trimmed_45deg.toml", "trimmed_45deg.toml",
-                                         "misaligned_10deg.toml", "moving_target.toml",
-                                         "release_and_depart.toml", "rim_gap_5cm.toml"));
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, AssetScenario,
+    testing::Values("aligned_approach.toml", "cross_current.toml", "hard_landing.toml",
+                    "hull_collision.toml", "listed_30deg.toml", "listed_30deg_athwartships.toml",
+                    "listed_45deg.toml", "listed_55deg.toml", "listed_45deg_trimmed_45deg.toml",
+                    "trimmed_45deg.toml", "misaligned_10deg.toml", "moving_target.toml",
+                    "release_and_depart.toml", "rim_gap_5cm.toml", "tilted_seat.toml"));
 
 TEST(DockingScenario, AlignedApproachSealsWithinItsExpectedTime) {
   const ScenarioSummary r = RunScenario("aligned_approach.toml");
@@ -295,13 +294,13 @@ INSTANTIATE_TEST_SUITE_P(ListAndTrim, TiltedSeatScenario,
                                          TiltedSeat{"trimmed_45deg.toml", 0, -45}));
 
 TEST(DockingScenario, ListBeyondTheTrimIsRefusedWithTheReason) {
-  // 55 deg of list, past the athwartships trim's 50.6 deg: the guidance says so and never puts
+  // 55 deg of list, past the athwartships trim's 47.2 deg: the guidance says so and never puts
   // the skirt down on one edge.
   const ScenarioSummary r = RunScenario("listed_55deg.toml");
   EXPECT_TRUE(r.mating_failed);
   EXPECT_NE(r.mating_failure.find("landing refused"), std::string::npos) << r.mating_failure;
   EXPECT_NE(r.mating_failure.find("list 55.0 deg"), std::string::npos) << r.mating_failure;
-  EXPECT_NE(r.mating_failure.find("reach (list 50.6 deg"), std::string::npos) << r.mating_failure;
+  EXPECT_NE(r.mating_failure.find("reach (list 47.2 deg"), std::string::npos) << r.mating_failure;
   EXPECT_LT(r.phase_times[int(MatingPhase::kContact)], 0);
   EXPECT_GT(r.min_clearance, 0.0);
 }

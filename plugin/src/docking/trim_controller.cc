@@ -48,7 +48,7 @@ void TrimController::HoldManual() {
 }
 
 void TrimController::Update(double dt, const VehicleState& s, double roll_target,
-                            double pitch_target) {
+                            double pitch_target, bool integrate) {
   if (trims_.empty()) return;
   // Move the CG to where the target attitude is the equilibrium (TrimFeedForward), with integral
   // action on the attitude error for what the feed-forward does not know.
@@ -70,7 +70,7 @@ void TrimController::Update(double dt, const VehicleState& s, double roll_target
     slewing = slewing || std::abs(trim->target_forward_fraction() - trim->forward_fraction()) >
                              kTrimSettledFraction;
   }
-  if (!slewing) integral_ += dt / kTrimIntegralTime * Eigen::Vector2d(e_roll, e_pitch);
+  if (integrate && !slewing) integral_ += dt / kTrimIntegralTime * Eigen::Vector2d(e_roll, e_pitch);
   integral_ = integral_.cwiseMax(-kTrimIntegralLimit).cwiseMin(kTrimIntegralLimit);
   const Eigen::Vector2d want =
       TrimFeedForward(bg, roll_target + integral_.x(), pitch_target + integral_.y());

@@ -406,7 +406,11 @@ void ScenarioRunner::UpdateControls() {
   if (manual) {
     trim_->HoldManual();
   } else {
-    trim_->Update(substep_, s, controls_.roll_target, controls_.pitch_target);
+    // On the seat the rim sets the attitude: integrating the error there moved the CG the rim
+    // could not follow, and the DSRV crept round the seat's normal until the seal was lost.
+    const bool on_seat =
+        mating_->phase() != MatingPhase::kFree && mating_->phase() != MatingPhase::kReleased;
+    trim_->Update(substep_, s, controls_.roll_target, controls_.pitch_target, !on_seat);
   }
 }
 

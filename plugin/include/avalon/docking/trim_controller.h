@@ -45,8 +45,10 @@ class TrimController {
   double PitchAuthorityAt(double roll) const;
 
   /// One substep of `dt` [s] with the autopilot on: commands every trim system towards the CG
-  /// that holds `roll_target`, `pitch_target` [rad]. Never throws or allocates.
-  void Update(double dt, const VehicleState& s, double roll_target, double pitch_target);
+  /// that holds `roll_target`, `pitch_target` [rad]. With `integrate` false the integral is held
+  /// (on the seat, where the rim and not the trim sets the attitude). Never throws or allocates.
+  void Update(double dt, const VehicleState& s, double roll_target, double pitch_target,
+              bool integrate = true);
   /// With the autopilot off: commands each trim system to its manual forward fraction.
   void HoldManual();
 
