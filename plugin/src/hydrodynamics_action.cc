@@ -232,8 +232,9 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     return;
   }
 
-  // The diagnostics are computed when asked for (wrenches()).
+  // The diagnostics are computed when asked for (wrenches()), from the step's own ν_r⁺.
   nu_r_start_ = s.nu_r;
+  nu_r_step_ = Eigen::Map<const Vector6>(l.nu_r_next);
   substep_dt_ = dt;
   wrenches_.effectors = out.wrench;
   wrenches_.contact = out.contact_wrench;
@@ -245,8 +246,14 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   Vector3 angular_impulse_W = Vec3(l.angular_impulse_W);
   Vector3 v_next_W = Vec3(l.v_next_W);
   Vector3 w_next_W = Vec3(l.w_next_W);
-  // Contact-borne forces go in with Bullet's mass, about the body origin.
   if (has_contact_wrench) {
+    // A contact-borne force F goes into Bullet with Bullet's mass, about the body origin, so the
+    // contact solver sees it and returns the impulse −F·dt in full. The action's own velocity
+    // takes it as the outside impulse it is, through the full M (ResolveVelocity): the next
+    // substep re-maps that return through M too, and the two cancel exactly. Kept out of the
+    // own velocity (as before), the return was credited at M_bt/M of what went in, and the
+    // seal's 2 MN left a sealed DSRV with a state velocity of 0.44 m/s that Bullet's body never
+    // had (tests/scenario/mesh_world_test.cc, the 60 s sealed check).
     const Matrix3 R_WB = Mat3(l.R_WB);
     const Vector3 contact_force_W = s.R_WS * out.contact_wrench.force;
     const Vector3 contact_moment_W =
@@ -257,14 +264,18 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     w_next_W +=
         R_WB *
         (R_WB.transpose() * (dt * contact_moment_W)).cwiseQuotient(k.compiled.bullet_inertia_B());
+    const Vector6 J_S = dt * out.contact_wrench.ToVector();  // about O, S
+    const Vector6 dnu = Eigen::Map<const Matrix6>(c.M_inverse) * J_S;
+    for (int i = 0; i < 6; ++i) l.nu_r_next[i] += dnu[i];
   }
   body_->applyCentralImpulse(ToBullet(impulse_W));
   body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
-  // The body-frame ν_r⁺ is what the body holds unless a contact wrench went in on top of it.
-  k.shadow.Remember(*body_, v_next_W.data(), w_next_W.data(),
-                    has_contact_wrench ? nullptr : l.nu_r_next, l.current_W);
+  // Bullet holds v_next_W, w_next_W; the action's own velocity is ν_r⁺ with the contact-borne
+  // impulse, which the contact returns in the next substep. Until then it is in flight: the state
+  // is the step's ν_r⁺ without it.
+  k.shadow.Remember(*body_, v_next_W.data(), w_next_W.data(), l.nu_r_next, l.current_W);
 
-  s.nu_r = Eigen::Map<const Vector6>(l.nu_r_next);
+  s.nu_r = nu_r_step_;
   s.nu = s.nu_r;
   s.nu.head<3>() += s.current_S;
   CheckLimits(k.compiled.model().limits, &s);
@@ -282,7 +293,7 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
     wrenches_.weight = {weight, s.center_of_gravity.cross(weight)};
     wrenches_.buoyancy = {buoyancy, s.center_of_buoyancy.cross(buoyancy)};
 
-    const Vector6& nu_r_next = s.nu_r;
+    const Vector6& nu_r_next = nu_r_step_;
     double sums[internal::kTermSumCount] = {};
     internal::SumTerms(compiled.terms(), compiled.terms_end(), compiled.coefficients(),
                        nu_r_start_.data(), controls_, sums);

@@ -118,7 +118,8 @@ TEST(MatingMonitor, RimLiftedWithContactElsewhereLeaksTheSealAway) {
 
 TEST(SkirtHoldDown, PushesOnlyThroughAContactAndCarriesTheDrySkirtsBuoyancy) {
   // Without a contact to return it, ΔP·A would be work from nothing: none is applied. The dry
-  // skirt's buoyancy ρ V_dry g acts whatever the contact, upward, at the skirt's centroid.
+  // skirt's buoyancy ρ V_dry g acts whatever the contact, upward, at the skirt's centroid; on the
+  // seat it is part of the seal's pressure force and goes through the contact with ΔP·A.
   MatingSettings s;
   s.automatic = false;
   MatingMonitor m(s);
@@ -135,9 +136,11 @@ TEST(SkirtHoldDown, PushesOnlyThroughAContactAndCarriesTheDrySkirtsBuoyancy) {
     return out;
   };
   EffectorOutput touching = step();
-  EXPECT_NEAR(touching.contact_wrench.force.z(), m.PressureForce(), 1e-6 * m.PressureForce());
   const double buoyancy = water.density() * 9.80665 * s.skirt.volume;
-  EXPECT_NEAR(touching.wrench.force.z(), -buoyancy, 1e-9 * buoyancy);  // up is −z in S
+  // Net ΔP·A − ρgV_dry onto the seat (+z in S), nothing as an ordinary force.
+  EXPECT_NEAR(touching.contact_wrench.force.z(), m.PressureForce() - buoyancy,
+              1e-6 * m.PressureForce());
+  EXPECT_EQ(touching.wrench.force.norm(), 0.0);
   // The rim leaves the seat: the pressure is still there for now, the push is not.
   MatingGeometry off = Resting(0, 0);
   off.contact_points = 0;

@@ -1,7 +1,7 @@
 // Issue 12's checks of the docking world made of the meshes: the run depends on the mesh (a seat
 // ring raised 0.3 m in a copy of the assets is met earlier by the time the descent rate gives),
-// a sealed DSRV stays put on the mesh seat, rams into the hull, the sail and a stern plane are
-// stopped without rebound or penetration, and the mesh shapes are what the design says.
+// a sealed DSRV stays put on the mesh seat for 60 s, rams into the hull, the sail and a stern plane
+// are stopped without rebound or penetration, and the mesh shapes are what the design says.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -114,10 +114,13 @@ TEST(MeshWorld, RaisingTheAftSeatRingMakesContactEarlierByTheDescentTime) {
       << "contact at " << a.time << " s and " << b.time << " s, descent " << a.descent_rate;
 }
 
-// DISABLED: penetration (> −5 mm) and the contact set (no flicker) hold, but the sealed DSRV
-// jitters at 0.2–1 mm/s with peaks of 1.84 mm/s after the first 5 s, above the issue's 1 mm/s;
-// the source (solver, trim or thrusters pressing on) is not yet found.
-TEST(MeshWorld, DISABLED_SealedDsrvStaysPutOnTheMeshSeatForSixtySeconds) {
+// A sealed DSRV stays put: the rim no deeper than 5 mm into the seat face, under 1 mm/s after the
+// first 5 s, and the rim touching the seat in every substep. The speed is the action's state at O:
+// it read 0.44 m/s while Bullet's body stood still, because the seal's 2 MN went into the body with
+// Bullet's mass and its return by the contact was credited through the full mass (docs/
+// integration.md); then 1.5 mm/s from the dry skirt's 12 kN, an ordinary force the contact held;
+// then 1.8 mm/s of real rocking on the rim, from the solver's partial warm start.
+TEST(MeshWorld, SealedDsrvStaysPutOnTheMeshSeatForSixtySeconds) {
   Scenario s = LoadScenario(kAssets + "/scenarios/aligned_approach.toml");
   s.mating.rescuees = 0;
   s.mating.hatch_time = 1e4;  // the hatch stays shut: SEALED holds

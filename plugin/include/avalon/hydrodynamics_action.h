@@ -164,9 +164,11 @@ class HydrodynamicsAction : public btActionInterface {
   Matrix6 mass_matrix_;
   bool masses_established_ = false;  ///< a substep has run: later mass changes keep momentum
   bool has_payloads_ = false;  ///< the last substep had point masses (mass_matrix_ includes them)
-  // What wrenches() needs of the last substep: the velocity it started from, its length and the
-  // damping scale (the wetted fraction, or 1).
+  // What wrenches() needs of the last substep: the velocity it started from, the one its step
+  // ended with (before a contact wrench's impulse), its length and the damping scale (the wetted
+  // fraction, or 1).
   Vector6 nu_r_start_ = Vector6::Zero();
+  Vector6 nu_r_step_ = Vector6::Zero();
   double damping_scale_ = 1;
   double substep_dt_ = 0;
   mutable WrenchBreakdown wrenches_;

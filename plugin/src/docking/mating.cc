@@ -479,17 +479,24 @@ void SkirtHoldDown::Step(const EffectorContext& ctx, EffectorOutput* out) {
   // ΔP·A pushes the DSRV along the rim axis, onto the seat, and the seat the other way: it goes
   // through the contact, and only while there is one to return it.
   const double force = monitor_.PressureForce();
-  if (force > 0 && monitor_.in_contact()) {
+  const bool sealed_on_seat = monitor_.in_contact();
+  if (force > 0 && sealed_on_seat) {
     out->contact_wrench.AddForceAt(force * rim_axis_S_, rim_center_S_);
   }
   // The dry skirt's air displaces water: buoyancy −ρ V_dry g at the skirt's centroid, half its
-  // depth V/A inside the rim.
+  // depth V/A inside the rim. On the seat it is part of the same pressure field: the water's
+  // pressure on the dry cavity's top, (ΔP_rim − ρgh)·A with V = hA, is ΔP·A − ρgV_dry, and the
+  // seat closes the cavity. It then goes through the contact with ΔP·A, so that the contact
+  // returns the net seal force in full (a force the contact balances, given to the action's own
+  // velocity, leaves a velocity of dt·F·(1/M_bt − 1/M) that the body never has: 1.5 mm/s for the
+  // 12 kN of a dry 1.2 m³ skirt; docs/integration.md). Off the seat it is an ordinary force.
   const double dry = monitor_.dry_volume();
   if (dry > 0) {
     const Vector3 g_S = ctx.state.R_WS.transpose() * ctx.water.gravity_W();
     const double depth = monitor_.settings().skirt.volume / monitor_.skirt_area();
-    out->wrench.AddForceAt(-monitor_.water_density() * dry * g_S,
-                           rim_center_S_ - 0.5 * depth * rim_axis_S_);
+    Wrench& target = sealed_on_seat ? out->contact_wrench : out->wrench;
+    target.AddForceAt(-monitor_.water_density() * dry * g_S,
+                      rim_center_S_ - 0.5 * depth * rim_axis_S_);
   }
   // Rescuees in, the same mass of variable ballast water out (docs/references.md §3.1).
   const double moved = monitor_.transferred_mass();

@@ -92,6 +92,11 @@ DockingWorld::DockingWorld(const Scenario& sc) {
   // Deterministic solver order (no randomisation), as for every run of the same scenario.
   world->getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
   world->getSolverInfo().m_numIterations = 20;
+  // Warm starting in full (Box2D's choice): a sealed skirt carries ΔP·A ≈ 2 MN through ~25 rim
+  // points, and Bullet's default factor 0.85 dropped 15 % of that impulse every substep for the
+  // 20 iterations to find again across 25 points; what they missed rocked the DSRV on the seat at
+  // 1.8 mm/s (tests/scenario/mesh_world_test.cc, the 60 s sealed check; 0.35 mm/s in full).
+  world->getSolverInfo().m_warmstartingFactor = 1;
 
   // Seabed: a plane at the scenario's depth.
   seabed_shape =
