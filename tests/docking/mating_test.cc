@@ -151,6 +151,28 @@ TEST(SkirtHoldDown, PushesOnlyThroughAContactAndCarriesTheDrySkirtsBuoyancy) {
   EXPECT_NEAR(lifted.wrench.force.z(), -buoyancy, 1e-9 * buoyancy);
 }
 
+TEST(RimOverhang, IsTheArcOfTheRimBeyondTheSeatEdge) {
+  // Centred and smaller than the face: all on it; unbounded face: never over an edge.
+  EXPECT_EQ(RimOverhang(0.675, 0.0, 0.85), 0.0);
+  EXPECT_EQ(RimOverhang(0.675, 0.5, 0.0), 0.0);
+  // Just inside: the rim's far point at S − ε.
+  EXPECT_EQ(RimOverhang(0.675, 0.85 - 0.675 - 1e-9, 0.85), 0.0);
+  // Where S² = d² + R², the rim crosses the edge at φ = ±90°: exactly half is beyond it.
+  const double d = 0.5, R = 0.675;
+  EXPECT_NEAR(RimOverhang(R, d, std::sqrt(d * d + R * R)), 0.5, 1e-12);
+  // Wholly off the face, and a rim larger than a face it is centred on.
+  EXPECT_EQ(RimOverhang(R, 0.85 + R + 0.01, 0.85), 1.0);
+  EXPECT_EQ(RimOverhang(1.0, 0.0, 0.85), 1.0);
+  // Against sampled points of the circle, at the half-on-the-edge case's offset.
+  int beyond = 0;
+  constexpr int kSamples = 100000;
+  for (int i = 0; i < kSamples; ++i) {
+    const double phi = 2 * M_PI * (i + 0.5) / kSamples;
+    beyond += std::hypot(0.506 + R * std::cos(phi), R * std::sin(phi)) > 0.85;
+  }
+  EXPECT_NEAR(RimOverhang(R, 0.506, 0.85), double(beyond) / kSamples, 1e-4);
+}
+
 TEST(OrificeFlow, FollowsTorricelli) {
   // Q = C_d A √(2ΔP/ρ); quadrupling ΔP doubles the flow.
   EXPECT_NEAR(OrificeFlow(0.61, 0.01, 1e5, 1000), 0.61 * 0.01 * std::sqrt(200.0), 1e-12);

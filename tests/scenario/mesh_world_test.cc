@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include "avalon/geometry/mesh_parts.h"
@@ -145,6 +146,60 @@ TEST(MeshWorld, SealedDsrvStaysPutOnTheMeshSeatForSixtySeconds) {
   EXPECT_GT(lowest, -0.005);  // penetration of the rim into the seat face [m]
   EXPECT_LT(fastest, 0.001);  // [m/s]
   EXPECT_EQ(flickers, 0);     // the rim never leaves the seat
+}
+
+// The deepest point of any contact between the DSRV and the submarine in the last substep [m]
+// (negative: penetration), whatever part of either it is on.
+double DeepestDsrvSubmarineContact(ScenarioRunner& runner) {
+  btDispatcher* d = runner.world().getDispatcher();
+  double deepest = 1e300;
+  for (int i = 0; i < d->getNumManifolds(); ++i) {
+    const btPersistentManifold* pm = d->getManifoldByIndexInternal(i);
+    const bool pair =
+        (pm->getBody0() == runner.dsrv_body() && pm->getBody1() == runner.submarine_body()) ||
+        (pm->getBody1() == runner.dsrv_body() && pm->getBody0() == runner.submarine_body());
+    if (!pair) continue;
+    for (int j = 0; j < pm->getNumContacts(); ++j) {
+      deepest = std::min(deepest, double(pm->getContactPoint(j).getDistance()));
+    }
+  }
+  return deepest;
+}
+
+TEST(MeshWorld, SkirtHalfOnTheSeatEdgeCannotDewaterAndSaysWhyWithoutInterpenetrating) {
+  // assets/scenarios/half_on_seat_edge.toml: the rim is flown down 0.5 m to starboard of the aft
+  // seat's centre, so half of it hangs beyond the seat face's 0.85 m radius.
+  ScenarioRunner runner(LoadScenario(kAssets + "/scenarios/half_on_seat_edge.toml"));
+  double deepest = 1e300, touch_offset = -1;
+  bool touched = false;
+  while (!runner.finished()) {
+    runner.Step();
+    deepest = std::min(deepest, DeepestDsrvSubmarineContact(runner));
+    if (!touched && runner.mating().phase() == MatingPhase::kContact) {
+      touched = true;
+      touch_offset = runner.mating().offset();
+    }
+  }
+  const ScenarioSummary r = runner.Summary();
+  for (const std::string& why : r.failed_criteria) ADD_FAILURE() << why;
+  ASSERT_TRUE(touched) << "the rim never met the seat";
+  EXPECT_NEAR(touch_offset, 0.5, 0.1);  // it landed where it was flown
+  // Never seated, so never dewatered; the failure says why: the offset against its limit.
+  EXPECT_LT(r.phase_times[int(MatingPhase::kSeated)], 0);
+  EXPECT_LT(r.phase_times[int(MatingPhase::kDewatering)], 0);
+  EXPECT_NE(r.mating_failure.find("cannot dewater: not seated"), std::string::npos)
+      << r.mating_failure;
+  EXPECT_NE(r.mating_failure.find("(limit 0.100)"), std::string::npos) << r.mating_failure;
+  // About half the rim hangs beyond the face's edge (RimOverhang: 49 % at 0.506 m).
+  EXPECT_NE(r.mating_failure.find("of the rim lies beyond the seat face's 0.850 m edge"),
+            std::string::npos)
+      << r.mating_failure;
+  // Nothing interpenetrates: no DSRV–submarine contact point (rim on the seat, rim on the hull
+  // beyond the seat's edge, hull on hull) deeper than 2 cm (the rams' bound, issue 12), and the
+  // rim's centre never below the seat plane.
+  EXPECT_GT(deepest, -0.02);
+  EXPECT_GT(r.min_clearance, -0.02);
+  EXPECT_GT(r.min_rim_height, -0.005);
 }
 
 struct Ram {

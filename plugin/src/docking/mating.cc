@@ -38,6 +38,14 @@ std::string_view MatingPhaseName(MatingPhase phase) {
   return "?";
 }
 
+double RimOverhang(double rim_radius, double offset, double seat_radius) {
+  if (!(seat_radius > 0)) return 0;
+  const double R = std::abs(rim_radius), d = std::abs(offset), S = seat_radius;
+  if (d * R <= 0) return R > S ? 1.0 : 0.0;
+  const double c = (S * S - d * d - R * R) / (2 * d * R);
+  return std::acos(std::clamp(c, -1.0, 1.0)) / M_PI;
+}
+
 double MeanRimGap(double rim_radius, double tilt, double compliance, double imposed,
                   double residual, double lift) {
   // Midpoint rule around the rim; the local gap is R sin(tilt) (1 + cos φ) plus the rim's lift
@@ -289,6 +297,7 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
   const Vector3 d = g.rim_center - g.seat_center;
   height_ = d.dot(g.seat_normal);
   offset_ = (d - height_ * g.seat_normal).norm();
+  seat_radius_ = g.seat_radius;
   const bool contact = g.contact_points > 0;
   in_contact_ = contact;
   density_ = g.water_density;
@@ -351,20 +360,35 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
           seated_height_ = height_;
           has_seated_height_ = true;
         } else if (!seat_timeout_reported_ && time - phase_entered_ >= settings_.seat_timeout) {
-          // Why the skirt cannot be dewatered from here: the gap this seating would leave.
+          // Why the skirt cannot be dewatered from here: the part of the rim beyond the seat's
+          // edge, open to the sea; else the gap this seating would leave.
           seat_timeout_reported_ = true;
-          const double gap = Gap();
-          const double area = 2.0 * M_PI * settings_.skirt.rim_radius * gap;
-          const double q = OrificeFlow(settings_.skirt.discharge_coefficient, area,
-                                       std::max(0.0, g.sea_pressure), g.water_density);
           failed_ = true;
-          std::snprintf(failure_.data(), failure_.size(),
-                        "cannot dewater: not seated after %.0f s, tilt %.1f deg (limit %.1f), "
-                        "offset %.3f m (limit %.3f); a %.0f mm rim gap would leak %.3g m^3/s "
-                        "against a %.3g m^3/s pump",
-                        time - phase_entered_, tilt_ * kRadToDeg,
-                        settings_.tilt_tolerance * kRadToDeg, offset_, settings_.offset_tolerance,
-                        gap * 1e3, q, settings_.skirt.pump_rate);
+          const double overhang = RimOverhang(settings_.skirt.rim_radius, offset_, seat_radius_);
+          const int n = std::snprintf(failure_.data(), failure_.size(),
+                                      "cannot dewater: not seated after %.0f s, tilt %.1f deg "
+                                      "(limit %.1f), offset %.3f m (limit %.3f); ",
+                                      time - phase_entered_, tilt_ * kRadToDeg,
+                                      settings_.tilt_tolerance * kRadToDeg, offset_,
+                                      settings_.offset_tolerance);
+          const size_t used = std::min<size_t>(std::max(0, n), failure_.size() - 1);
+          char* rest = failure_.data() + used;
+          const size_t room = failure_.size() - used;
+          if (overhang > 0) {
+            std::snprintf(rest, room,
+                          "%.0f %% of the rim lies beyond the seat face's %.3f m edge, open to "
+                          "the sea",
+                          100 * overhang, seat_radius_);
+          } else {
+            const double gap = Gap();
+            const double area = 2.0 * M_PI * settings_.skirt.rim_radius * gap;
+            const double q = OrificeFlow(settings_.skirt.discharge_coefficient, area,
+                                         std::max(0.0, g.sea_pressure), g.water_density);
+            std::snprintf(rest, room,
+                          "a %.0f mm rim gap would leak %.3g m^3/s against a %.3g "
+                          "m^3/s pump",
+                          gap * 1e3, q, settings_.skirt.pump_rate);
+          }
           Note(time, "%s", failure_.data());
         }
       } else {

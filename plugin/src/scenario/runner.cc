@@ -411,6 +411,7 @@ void ScenarioRunner::Step() {
   g.rim_velocity = v_rim - v_seat;
   g.contact_points = m.contacts.rim_contacts;
   g.contact_impulse = m.contacts.rim_impulse;
+  g.seat_radius = scenario_.submarine.seats[target_seat_].radius;
   g.water_density = water_->density();
   g.gravity = water_->gravity_magnitude();
   g.sea_pressure =

@@ -116,8 +116,9 @@ struct MatingGeometry {
   int contact_points = 0;                  ///< rim–seat contact points this substep
   double contact_impulse = 0;              ///< sum of their normal impulses this substep [N·s]
   double sea_pressure = 0;                 ///< gauge pressure at the seat [Pa], >= 0
-  double water_density = 1025.0;           ///< [kg/m^3]
-  double gravity = 9.80665;                ///< magnitude of the water's gravity [m/s^2]
+  double seat_radius = 0;  ///< outer radius of the seat face [m]; 0: unbounded (no edge to leave)
+  double water_density = 1025.0;  ///< [kg/m^3]
+  double gravity = 9.80665;       ///< magnitude of the water's gravity [m/s^2]
 };
 
 /// One entry of the log: a phase change, or a notable event within a phase (from == to).
@@ -139,6 +140,12 @@ struct SkirtSealState {
   double pump_rate = 0;            ///< outflow through the pump [m^3/s]
   double flood_rate = 0;           ///< inflow through the flood valve [m^3/s]
 };
+
+/// Fraction [0, 1] of a rim circle of radius `rim_radius` whose centre lies `offset` from the
+/// centre of a seat face of radius `seat_radius` that is beyond the face's edge, over nothing it
+/// can seal on: the points at angle φ from the offset's direction with d² + R² + 2dR cos φ > S²,
+/// i.e. cos φ > (S² − d² − R²)/(2dR), a fraction acos(·)/π. 0 for seat_radius <= 0 (unbounded).
+double RimOverhang(double rim_radius, double offset, double seat_radius);
 
 /// Mean gap around the rim [m]: the rim of radius R tilted by `tilt` on a flat seat touches on one
 /// side and stands R·sin(tilt)·(1 + cos φ) off it at angle φ; the gasket takes up `compliance` of
@@ -231,7 +238,7 @@ class MatingMonitor {
   std::array<double, kMatingPhaseCount> phase_time_;
 
   // Measured each update.
-  double tilt_ = 0, offset_ = 0, height_ = 0;
+  double tilt_ = 0, offset_ = 0, height_ = 0, seat_radius_ = 0;
   bool in_contact_ = false;
   double seated_height_ = 0;  ///< lowest rim height since SEATED [m]
   bool has_seated_height_ = false;
