@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include <btBulletDynamicsCommon.h>
 #include <CLI/CLI.hpp>
 
 #include "avalon/dis/listener.h"
@@ -35,6 +36,7 @@
 #include "output/safe_output.h"
 #include "plots.h"
 #include "render/camera.h"
+#include "render/collision_overlay.h"
 #include "render/controls.h"
 #include "render/image_io.h"
 #include "render/instruments.h"
@@ -78,6 +80,7 @@ struct Options {
   bool exit_at_end = false;
   bool no_video = false;
   bool grid = false;
+  bool show_collision = false;
   bool no_instruments = false;
   bool no_skirt_camera = false;
   float ui_scale = 0;  // 0: by height
@@ -159,6 +162,17 @@ avalon::DisListenerSettings ListenerSettings(const Options& o) {
   s.udp = DisUdp(o);  // binds 0.0.0.0:port; joins the group when the address is multicast
   s.udp.receive = true;
   return s;
+}
+
+// The collision overlay over the session's DSRV and submarine, built the first time it is shown.
+void ShowCollision(const avalon::DemoSession& session, avalon::DemoScene* scene, bool visible,
+                   std::unique_ptr<avalon::CollisionOverlay>* overlay) {
+  if (visible && !*overlay) {
+    *overlay = std::make_unique<avalon::CollisionOverlay>(
+        &scene->scene(), std::vector<const btCollisionObject*>{session.runner().dsrv_body(),
+                                                               session.runner().submarine_body()});
+  }
+  if (*overlay) (*overlay)->Update(&scene->scene(), session.runner().world(), visible);
 }
 
 // One picture of the scene: 3-D view plus the instrument overlay, into the current context.
@@ -282,8 +296,10 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   ui.view = avalon::ViewMode::kSide;
   if (!o.view.empty()) avalon::ParseViewMode(o.view.c_str(), &ui.view);
   ui.grid = o.grid;
+  ui.collision = o.show_collision;
   ui.instruments = !o.no_instruments;
   ui.skirt_camera = !o.no_skirt_camera;
+  std::unique_ptr<avalon::CollisionOverlay> collision;
   std::string video_output;
   if (video) {
     context = std::make_unique<avalon::OffscreenContext>(o.width, o.height);
@@ -331,6 +347,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
       last_frame_wall = wall;
       last_frame_sim = t;
       scene->Place(session.DsrvMeshPose(), session.SubmarineMeshPose());
+      ShowCollision(session, scene.get(), ui.collision, &collision);
       const avalon::SkirtCameraMarks marks = SkirtMarks(session, *scene);
       Picture{*renderer, *overlay, *scene}.Draw(ui, avalon::OrbitState{}, panel, &marks, o.width,
                                                 o.height, t, 1.0 / o.fps, UiScale(o, o.height),
@@ -474,9 +491,11 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
   ui.view = avalon::ViewMode::kChase;
   if (!o.view.empty()) avalon::ParseViewMode(o.view.c_str(), &ui.view);
   ui.grid = o.grid;
+  ui.collision = o.show_collision;
   ui.instruments = !o.no_instruments;
   ui.skirt_camera = !o.no_skirt_camera;
   ui.time_scale = o.time_scale;
+  std::unique_ptr<avalon::CollisionOverlay> collision;
   avalon::InstrumentPanel panel;
   std::vector<avalon::OperatorCommand> menu_commands;
   double last = WallSeconds();
@@ -509,6 +528,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
       }
       session->FillPanel(&panel);
       scene.Place(session->DsrvMeshPose(), session->SubmarineMeshPose());
+      ShowCollision(*session, &scene, ui.collision, &collision);
       if (session->finished() && !reported) {
         reported = true;
         summary = session->runner().Summary();
@@ -621,6 +641,8 @@ int main(int argc, char** argv) {
       ->check(finite)
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--grid", o.grid, "show the thesis's reference grid around the DSRV");
+  app.add_flag("--show-collision", o.show_collision,
+               "overlay the collision hulls and the live contact points (key F7)");
   app.add_flag("--no-instruments", o.no_instruments, "hide the instrument panel");
   app.add_flag("--no-skirt-camera", o.no_skirt_camera,
                "do not show the skirt camera (the landing CCTV looking down the mating skirt; by "

@@ -8,6 +8,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(avalon_render STATIC
   camera.cc
+  collision_overlay.cc
   controls.cc
   docking_scene.cc
   gl_api.cc

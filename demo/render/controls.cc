@@ -85,6 +85,8 @@ const std::vector<ControlBinding> kBindings = {
      "Show / hide the instruments"},
     {C::kSkirtCameraToggle, GLFW_KEY_F6, "F6", kNone, kNone, 0, "", "",
      "Skirt camera (landing CCTV) inset on / off"},
+    {C::kCollisionToggle, GLFW_KEY_F7, "F7", kNone, kNone, 0, "", "",
+     "Collision overlay on / off: the hulls the physics collides and the live contact points"},
 };
 
 constexpr const char* kCommandNames[kOperatorCommandCount] = {
@@ -127,6 +129,7 @@ constexpr const char* kCommandNames[kOperatorCommandCount] = {
     "help_toggle",
     "instruments_toggle",
     "skirt_camera_toggle",
+    "collision_toggle",
 };
 
 // Commands that step a setting, so holding the key keeps stepping it.
@@ -243,6 +246,9 @@ bool ApplyUiCommand(OperatorCommand command, UiState* state) {
       return true;
     case C::kSkirtCameraToggle:
       state->skirt_camera = !state->skirt_camera;
+      return true;
+    case C::kCollisionToggle:
+      state->collision = !state->collision;
       return true;
     case C::kPauseToggle:
       state->paused = !state->paused;

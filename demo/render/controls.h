@@ -53,9 +53,10 @@ enum class OperatorCommand {
   kHelpToggle,              ///< show / hide the controls help overlay
   kInstrumentsToggle,       ///< show / hide the instrument panel
   kSkirtCameraToggle,       ///< the skirt camera inset during the landing on / off
+  kCollisionToggle,         ///< the collision overlay (hulls, contact points) on / off
 };
 inline constexpr int kOperatorCommandCount =
-    static_cast<int>(OperatorCommand::kSkirtCameraToggle) + 1;
+    static_cast<int>(OperatorCommand::kCollisionToggle) + 1;
 
 /// Short identifier of a command ("propulsor_rpm_up"), for logs and scripted input.
 const char* OperatorCommandName(OperatorCommand command);
@@ -118,6 +119,7 @@ struct UiState {
   bool help = false;         ///< the controls help overlay
   bool instruments = true;   ///< the instrument panel
   bool skirt_camera = true;  ///< the skirt camera inset, shown during the landing
+  bool collision = false;    ///< the collision overlay (render/collision_overlay.h)
   bool paused = false;
   double time_scale = 1.0;  ///< simulated seconds per wall-clock second, in [1/16, 64]
   bool quit = false;

@@ -26,3 +26,11 @@ avalon_add_benchmark(render_benchmark ${PROJECT_SOURCE_DIR}/tests/benchmarks/ren
 if(TARGET render_benchmark)
   target_link_libraries(render_benchmark PRIVATE avalon_render)
 endif()
+
+# The collision overlay against the physics world of a scenario (issue 12 item 6).
+if(TARGET avalon_demo_app)
+  avalon_add_test(collision_overlay_test SOURCES collision_overlay_test.cc
+    LIBS avalon_demo_app avalon_render)
+  target_compile_definitions(collision_overlay_test PRIVATE
+    AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+endif()
