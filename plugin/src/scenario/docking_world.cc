@@ -94,7 +94,7 @@ DockingWorld::DockingWorld(const Scenario& sc) {
   world->getSolverInfo().m_numIterations = 20;
   // Warm starting in full (Box2D's choice): a sealed skirt carries ΔP·A ≈ 2 MN through ~25 rim
   // points, and Bullet's default factor 0.85 dropped 15 % of that impulse every substep for the
-  // 20 iterations to find again across 25 points; what they missed rocked the DSRV on the seat at
+  // iterations to find again across 25 points; what they missed rocked the DSRV on the seat at
   // 1.8 mm/s (tests/scenario/mesh_world_test.cc, the 60 s sealed check; 0.35 mm/s in full).
   world->getSolverInfo().m_warmstartingFactor = 1;
 
@@ -121,6 +121,9 @@ void DockingWorld::BuildMeshes(const Scenario& sc, const VehicleModel& model) {
   // 4 cm) made a 1 m/s ram on the hull rebound at 0.34 m/s.
   world->getSolverInfo().m_splitImpulse = 1;
   world->getSolverInfo().m_splitImpulsePenetrationThreshold = 0;
+  // 30 iterations: with 20, the double-precision build still rocked the sealed DSRV at 2.6 mm/s
+  // (single precision 0.35 mm/s); with 30 both stay under the 1 mm/s of the 60 s sealed check.
+  world->getSolverInfo().m_numIterations = 30;
   seats = sc.submarine.seats;
   std::vector<Vector3> seat_centers;
   for (const SeatSpec& seat : seats) seat_centers.push_back(seat.position);
