@@ -288,6 +288,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
 
   const bool has_contact_wrench = !effectors_.empty() && (!out.contact_wrench.force.isZero(0) ||
                                                           !out.contact_wrench.moment.isZero(0));
+  // The step's ν_r⁺ (ApplyWithContactWrench adds the in-flight contact impulse to the lanes only).
+  s.nu_r = Eigen::Map<const Vector6>(l.nu_r_next);
   if (!has_contact_wrench) {
     body_->applyCentralImpulse(
         btVector3(btScalar(l.impulse_W[0]), btScalar(l.impulse_W[1]), btScalar(l.impulse_W[2])));
@@ -298,7 +300,6 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   } else {
     ApplyWithContactWrench();
   }
-  s.nu_r = Eigen::Map<const Vector6>(l.nu_r_next);
   s.nu = s.nu_r;
   s.nu.head<3>() += s.current_S;
   CheckLimits(k.compiled.model().limits, &s);
@@ -315,7 +316,13 @@ void HydrodynamicsAction::ApplyWithContactWrench() {
   Vector3 angular_impulse_W = Vec3(l.angular_impulse_W);
   Vector3 v_next_W = Vec3(l.v_next_W);
   Vector3 w_next_W = Vec3(l.w_next_W);
-  // Contact-borne forces go in with Bullet's mass, about the body origin.
+  // A contact-borne force F goes into Bullet with Bullet's mass, about the body origin, so the
+  // contact solver sees it and returns the impulse −F·dt in full. The action's own velocity
+  // takes it as the outside impulse it is, through the full M (ResolveVelocity): the next
+  // substep re-maps that return through M too, and the two cancel exactly. Kept out of the
+  // own velocity, the return was credited at M_bt/M of what went in, and the seal's 2 MN left a
+  // sealed DSRV with a state velocity of 0.44 m/s that Bullet's body never had
+  // (tests/scenario/mesh_world_test.cc, the 60 s sealed check).
   {
     const Matrix3 R_WB = Mat3(l.R_WB);
     const Vector3 contact_force_W = s.R_WS * out.contact_wrench.force;
@@ -326,11 +333,16 @@ void HydrodynamicsAction::ApplyWithContactWrench() {
     v_next_W += dt * contact_force_W / c.bullet_mass;
     w_next_W +=
         R_WB * (R_WB.transpose() * (dt * contact_moment_W)).cwiseQuotient(Vec3(c.bullet_inertia_B));
+    const Vector6 J_S = dt * out.contact_wrench.ToVector();  // about O, S
+    const Vector6 dnu = Eigen::Map<const Matrix6>(c.M_inverse) * J_S;
+    for (int i = 0; i < 6; ++i) l.nu_r_next[i] += dnu[i];
   }
   body_->applyCentralImpulse(ToBullet(impulse_W));
   body_->applyTorqueImpulse(ToBullet(angular_impulse_W));
-  // The body-frame ν_r⁺ is not what the body holds: a contact wrench went in on top of it.
-  k.shadow.Remember(*body_, v_next_W.data(), w_next_W.data());
+  // Bullet holds v_next_W, w_next_W; the action's own velocity is ν_r⁺ with the contact-borne
+  // impulse, which the contact returns in the next substep. Until then it is in flight: the state
+  // (set by updateAction before this) is the step's ν_r⁺ without it.
+  k.shadow.Remember(*body_, v_next_W.data(), w_next_W.data(), l.nu_r_next, l.current_W);
 }
 
 const WrenchBreakdown& HydrodynamicsAction::wrenches() const {

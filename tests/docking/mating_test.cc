@@ -118,7 +118,8 @@ TEST(MatingMonitor, RimLiftedWithContactElsewhereLeaksTheSealAway) {
 
 TEST(SkirtHoldDown, PushesOnlyThroughAContactAndCarriesTheDrySkirtsBuoyancy) {
   // Without a contact to return it, ΔP·A would be work from nothing: none is applied. The dry
-  // skirt's buoyancy ρ V_dry g acts whatever the contact, upward, at the skirt's centroid.
+  // skirt's buoyancy ρ V_dry g acts whatever the contact, upward, at the skirt's centroid; on the
+  // seat it is part of the seal's pressure force and goes through the contact with ΔP·A.
   MatingSettings s;
   s.automatic = false;
   MatingMonitor m(s);
@@ -135,9 +136,11 @@ TEST(SkirtHoldDown, PushesOnlyThroughAContactAndCarriesTheDrySkirtsBuoyancy) {
     return out;
   };
   EffectorOutput touching = step();
-  EXPECT_NEAR(touching.contact_wrench.force.z(), m.PressureForce(), 1e-6 * m.PressureForce());
   const double buoyancy = water.density() * 9.80665 * s.skirt.volume;
-  EXPECT_NEAR(touching.wrench.force.z(), -buoyancy, 1e-9 * buoyancy);  // up is −z in S
+  // Net ΔP·A − ρgV_dry onto the seat (+z in S), nothing as an ordinary force.
+  EXPECT_NEAR(touching.contact_wrench.force.z(), m.PressureForce() - buoyancy,
+              1e-6 * m.PressureForce());
+  EXPECT_EQ(touching.wrench.force.norm(), 0.0);
   // The rim leaves the seat: the pressure is still there for now, the push is not.
   MatingGeometry off = Resting(0, 0);
   off.contact_points = 0;
@@ -146,6 +149,28 @@ TEST(SkirtHoldDown, PushesOnlyThroughAContactAndCarriesTheDrySkirtsBuoyancy) {
   EffectorOutput lifted = step();
   EXPECT_EQ(lifted.contact_wrench.force.norm(), 0.0);
   EXPECT_NEAR(lifted.wrench.force.z(), -buoyancy, 1e-9 * buoyancy);
+}
+
+TEST(RimOverhang, IsTheArcOfTheRimBeyondTheSeatEdge) {
+  // Centred and smaller than the face: all on it; unbounded face: never over an edge.
+  EXPECT_EQ(RimOverhang(0.675, 0.0, 0.85), 0.0);
+  EXPECT_EQ(RimOverhang(0.675, 0.5, 0.0), 0.0);
+  // Just inside: the rim's far point at S − ε.
+  EXPECT_EQ(RimOverhang(0.675, 0.85 - 0.675 - 1e-9, 0.85), 0.0);
+  // Where S² = d² + R², the rim crosses the edge at φ = ±90°: exactly half is beyond it.
+  const double d = 0.5, R = 0.675;
+  EXPECT_NEAR(RimOverhang(R, d, std::sqrt(d * d + R * R)), 0.5, 1e-12);
+  // Wholly off the face, and a rim larger than a face it is centred on.
+  EXPECT_EQ(RimOverhang(R, 0.85 + R + 0.01, 0.85), 1.0);
+  EXPECT_EQ(RimOverhang(1.0, 0.0, 0.85), 1.0);
+  // Against sampled points of the circle, at the half-on-the-edge case's offset.
+  int beyond = 0;
+  constexpr int kSamples = 100000;
+  for (int i = 0; i < kSamples; ++i) {
+    const double phi = 2 * M_PI * (i + 0.5) / kSamples;
+    beyond += std::hypot(0.506 + R * std::cos(phi), R * std::sin(phi)) > 0.85;
+  }
+  EXPECT_NEAR(RimOverhang(R, 0.506, 0.85), double(beyond) / kSamples, 1e-4);
 }
 
 TEST(OrificeFlow, FollowsTorricelli) {

@@ -37,3 +37,11 @@ if(TARGET avalon_demo_app)
     target_link_libraries(instructor_benchmark PRIVATE avalon_demo_app)
   endif()
 endif()
+
+# The collision overlay against the physics world of a scenario (issue 12 item 6).
+if(TARGET avalon_demo_app)
+  avalon_add_test(collision_overlay_test SOURCES collision_overlay_test.cc
+    LIBS avalon_demo_app avalon_render)
+  target_compile_definitions(collision_overlay_test PRIVATE
+    AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+endif()
