@@ -30,6 +30,7 @@ target_sources(avalon PRIVATE
   src/hydrodynamics_fleet.cc
   src/vehicle.cc
   src/vehicle_file.cc
+  src/vehicle_geometry.cc
   src/vehicle_model.cc
   src/water.cc
   src/internal/compiled_model.cc

@@ -50,6 +50,7 @@ if(AVALON_BUILD_TESTS)
     readme_example_test.cc
     substep_test.cc
     vehicle_file_test.cc
+    vehicle_geometry_test.cc
     water_test.cc
     # bullet_range_test.cc also reads scenario files (avalon::docking).
     LIBS avalon::docking)

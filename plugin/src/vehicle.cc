@@ -11,6 +11,7 @@
 #include "avalon/actuators/propulsor.h"
 #include "avalon/actuators/thruster.h"
 #include "avalon/error.h"
+#include "avalon/geometry/mesh_hull.h"
 #include "internal/config_reader.h"
 #include "internal/vehicle_file_internal.h"
 
@@ -25,6 +26,7 @@ Vehicle ParseDocument(const ConfigDocument& doc, std::string_view configuration)
   vehicle.model = internal::ParseVehicleModelDocument(doc);
   const ConfigTable root(doc.root(), doc, "");
   internal::ReadActuators(root, configuration, &vehicle);
+  vehicle.geometry = internal::ReadVehicleGeometry(root, vehicle.model);
   return vehicle;
 }
 
@@ -106,6 +108,7 @@ double AttachedVehicle::stern_plane_limit() const {
 AttachedVehicle AttachVehicle(Vehicle vehicle, btRigidBody* body, const Water& water,
                               const HydrodynamicsSettings& settings) {
   auto action = std::make_unique<HydrodynamicsAction>(body, vehicle.model, water, settings);
+  if (vehicle.geometry) action->SetHull(std::make_unique<MeshHull>(vehicle.geometry->mesh_B));
   for (auto& effector : vehicle.effectors) {
     if (auto* plane = dynamic_cast<ControlPlane*>(effector.get())) plane->Bind(action.get());
     action->AddEffector(std::move(effector));

@@ -147,6 +147,10 @@ TEST(ScenarioRun, FailsWithTheReasonWhenTheVehicleStateRunsAway) {
   vehicle.replace(drag, dissipative.size(), "\"Xu|u|\" = +962.77");
   vehicle.replace(vehicle.find("[vehicle]\n"), 10,
                   "[vehicle]\nallow_negative_damping = true\nmax_speed = 3.0\n");
+  // The copy's [geometry] mesh, relative to the original.
+  const std::string mesh = "\"../meshes/dsrv_hull.off\"";
+  vehicle.replace(vehicle.find(mesh), mesh.size(),
+                  "\"" + std::string(AVALON_ASSETS_DIR) + "/meshes/dsrv_hull.off\"");
   const std::string path = testing::TempDir() + "/dsrv_runaway.toml";
   std::ofstream(path) << vehicle;
   Scenario scenario = ParseScenario("name = \"runaway\"\nduration = 40.0\n[dsrv]\nvehicle = \"" +

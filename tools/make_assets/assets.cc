@@ -23,6 +23,7 @@ struct MeshSpec {
 };
 
 AssetMesh Seabed(const Detail&) { return BuildSeabed(); }
+AssetMesh SlopedSeabed(const Detail&) { return BuildSlopedSeabed(); }
 AssetMesh Tower(const Detail&) { return BuildTower(); }
 AssetMesh Light(const Detail&) { return BuildLight(); }
 
@@ -32,6 +33,7 @@ const MeshSpec kMeshes[] = {
     {"submarine.off", BuildSubmarine, kSubmarinePhysics, 5000, SubmarineBounds},
     {"submarine_render.off", BuildSubmarine, kSubmarineRender, 30000, SubmarineBounds},
     {"seabed.off", Seabed, {}, 20000, nullptr},
+    {"seabed_slope_10deg.off", SlopedSeabed, {}, 5000, nullptr},
     {"tower.off", Tower, {}, 2000, nullptr},
     {"light.off", Light, {}, 2000, nullptr},
 };

@@ -21,6 +21,7 @@ struct Detail {
 AssetMesh BuildDsrv(const Detail& detail);
 AssetMesh BuildSubmarine(const Detail& detail);
 AssetMesh BuildSeabed();
+AssetMesh BuildSlopedSeabed();
 AssetMesh BuildTower();
 AssetMesh BuildLight();
 

@@ -19,6 +19,14 @@ constexpr std::uint64_t kSeabedSeed = 1993;  // The thesis's year; any fixed see
 constexpr double kOctaveWavelength[] = {100.0, 50.0, 25.0, 12.5};
 constexpr double kOctaveAmplitude[] = {2.0, 1.0, 0.5, 0.25};
 
+// Sloping seabed (issue 12's 10 degree case): a plane rising 10 degrees toward +y, 200 m square,
+// 5 m cells; the block's underside 20 m below its lowest point.
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSlopeDeg = 10.0;
+constexpr double kSlopeSize = 200.0;
+constexpr int kSlopeCells = 40;
+constexpr double kSlopeBottomZ = -37.6327;  // -100 tan 10 deg - 20, rounded down
+
 // Tower (assumptions): 30 m tall, a 10 m tank on a 2 m column, on a 6 m plinth.
 const std::vector<ProfilePoint> kTowerProfile = {{0.0, 0.0},  {0.0, 3.0},  {1.0, 3.0},
                                                  {1.0, 1.0},  {20.0, 1.0}, {22.0, 5.0},
@@ -71,16 +79,20 @@ double Relief(double x, double y) {
 
 }  // namespace
 
-AssetMesh BuildSeabed() {
+namespace {
+
+// A closed terrain block: the top surface z = height(x, y) on a square grid centred at the origin
+// (row-major with x fastest, so a heightfield can be read straight off the first (cells + 1)^2
+// vertices), vertical sides, and a flat underside at bottom_z.
+template <class Height>
+AssetMesh BuildTerrainBlock(double size, int cells, double bottom_z, const Height& height) {
   AssetMesh mesh;
-  const int n = kSeabedCells;
-  const double cell = kSeabedSize / n, half = 0.5 * kSeabedSize;
-  // Top grid first, row-major with x fastest: vertex (i, j) is index j * (n + 1) + i, so a
-  // heightfield can be read straight off the first (n + 1)^2 vertices.
+  const int n = cells;
+  const double cell = size / n, half = 0.5 * size;
   for (int j = 0; j <= n; ++j) {
     for (int i = 0; i <= n; ++i) {
       const double x = -half + cell * i, y = -half + cell * j;
-      mesh.AddVertex(Eigen::Vector3d(x, y, Relief(x, y)));
+      mesh.AddVertex(Eigen::Vector3d(x, y, height(x, y)));
     }
   }
   auto top = [n](int i, int j) { return j * (n + 1) + i; };
@@ -98,17 +110,29 @@ AssetMesh BuildSeabed() {
   std::vector<int> bottom;
   for (int v : rim) {
     const Eigen::Vector3d p = mesh.vertices[v];
-    bottom.push_back(mesh.AddVertex(Eigen::Vector3d(p.x(), p.y(), kSeabedBottomZ)));
+    bottom.push_back(mesh.AddVertex(Eigen::Vector3d(p.x(), p.y(), bottom_z)));
   }
   const int m = static_cast<int>(rim.size());
   for (int k = 0; k < m; ++k) {
     const int kn = (k + 1) % m;
     mesh.AddQuad(rim[kn], rim[k], bottom[k], bottom[kn]);
   }
-  const int centre = mesh.AddVertex(Eigen::Vector3d(0.0, 0.0, kSeabedBottomZ));
+  const int centre = mesh.AddVertex(Eigen::Vector3d(0.0, 0.0, bottom_z));
   for (int k = 0; k < m; ++k) mesh.AddTriangle(centre, bottom[(k + 1) % m], bottom[k]);
   OrientOutward(mesh, 0);
   return mesh;
+}
+
+}  // namespace
+
+AssetMesh BuildSeabed() {
+  return BuildTerrainBlock(kSeabedSize, kSeabedCells, kSeabedBottomZ, Relief);
+}
+
+AssetMesh BuildSlopedSeabed() {
+  const double rise = std::tan(kSlopeDeg * kPi / 180.0);
+  return BuildTerrainBlock(kSlopeSize, kSlopeCells, kSlopeBottomZ,
+                           [rise](double, double y) { return rise * y; });
 }
 
 AssetMesh BuildTower() {
@@ -150,6 +174,13 @@ std::string SceneryFeatures() {
   t += "relief_max = " + Num(high) + "  # highest top-surface vertex [m]\n";
   t += "bottom_z = " + Num(kSeabedBottomZ) + "  # flat underside of the block [m]\n";
   t += "seed = " + std::to_string(kSeabedSeed) + "\n\n";
+  t += "# Sloping seabed (seabed_slope_10deg.off): a closed block, centred at the origin, z up,\n";
+  t += "# its top the plane z = tan(slope) y (rising toward +y). Vertex layout as seabed.off.\n";
+  t += "[seabed_slope]\n";
+  t += "slope_deg = " + Num(kSlopeDeg) + "  # [deg]\n";
+  t += "size = " + Num(kSlopeSize) + "  # square side [m]\n";
+  t += "cells = " + std::to_string(kSlopeCells) + "  # per side\n";
+  t += "bottom_z = " + Num(kSlopeBottomZ) + "  # flat underside of the block [m]\n\n";
   t += "# Reference water tower (tower.off): body of revolution about z, base at z = 0.\n";
   t += "[tower]\n";
   t += "height = " + Num(kTowerHeight) + "  # [m]\n";

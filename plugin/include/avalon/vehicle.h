@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -24,6 +25,7 @@
 
 #include "avalon/effector.h"
 #include "avalon/hydrodynamics_action.h"
+#include "avalon/vehicle_geometry.h"
 #include "avalon/vehicle_model.h"
 
 class btRigidBody;
@@ -47,11 +49,16 @@ struct Vehicle {
   std::vector<std::unique_ptr<Effector>> effectors;
   VehicleRoles roles;
   std::string configuration;  ///< the one that was built ("" if the file has none)
+  /// The [geometry] table's mesh (avalon/vehicle_geometry.h); nullopt for a file without one.
+  std::optional<VehicleGeometry> geometry;
 };
 
-/// Reads a vehicle file: the model through LoadVehicleModel, then [actuators]. `configuration`
-/// "" takes the file's `actuators.default_configuration`. Throws ConfigError naming file, line and
-/// field for anything malformed, an unknown configuration, or a role naming no actuator.
+/// Reads a vehicle file: the model through LoadVehicleModel, then [actuators], then [geometry]
+/// (its mesh loaded and checked against [hydrostatics], vehicle_geometry.h; the HACD collision
+/// shape is made on demand by MakeVehicleCollisionShape). `configuration` "" takes the file's
+/// `actuators.default_configuration`. Throws ConfigError naming file, line and field for anything
+/// malformed, an unknown configuration, a role naming no actuator, a bad mesh, or a mesh whose
+/// volume or centroid is more than 1 % from [hydrostatics].
 Vehicle LoadVehicle(const std::filesystem::path& path, std::string_view configuration = {});
 /// The same from text; `source_name` names it in errors.
 Vehicle ParseVehicle(std::string_view toml_text, std::string_view source_name,
@@ -93,8 +100,11 @@ class AttachedVehicle {
 
 /// Creates the HydrodynamicsAction for the body, adds the effectors in the vehicle's order (by
 /// kind: thrusters, propulsors, fins, planes, ballast, trim; each kind in file order) and binds the
-/// coefficient-form planes to it. The caller adds action() to the world (after the water).
-/// Throws what HydrodynamicsAction throws.
+/// coefficient-form planes to it. With a [geometry] mesh the action's hull is a MeshHull of it
+/// (exact partial submersion at the surface); without one, the always-submerged hull of
+/// [hydrostatics]. The body's collision shape is the caller's (MakeVehicleCollisionShape gives
+/// the mesh's). The caller adds action() to the world (after the water). Throws what
+/// HydrodynamicsAction throws.
 AttachedVehicle AttachVehicle(Vehicle vehicle, btRigidBody* body, const Water& water,
                               const HydrodynamicsSettings& settings = {});
 

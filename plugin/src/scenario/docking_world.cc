@@ -7,6 +7,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 
+#include "avalon/error.h"
 #include "avalon/geometry/triangle_mesh.h"
 
 namespace avalon::internal {
@@ -93,12 +94,35 @@ DockingWorld::DockingWorld(const Scenario& sc) {
   world->getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
   world->getSolverInfo().m_numIterations = 20;
 
-  // Seabed: a plane at the scenario's depth.
-  seabed_shape =
-      std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(-sc.seabed_depth));
-  seabed_body = std::make_unique<btRigidBody>(
-      btRigidBody::btRigidBodyConstructionInfo(0, nullptr, seabed_shape.get()));
+  // Seabed: a plane at the scenario's depth, or the seabed mesh with its origin there (ENU axes,
+  // the world's: scenario.h).
+  const SeabedMeshSpec& bed = sc.seabed_mesh;
+  btCollisionShape* seabed = nullptr;
+  Vector3 p_W_bed(0, 0, -sc.seabed_depth);
+  if (bed.path.empty()) {
+    seabed_shape =
+        std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), btScalar(-sc.seabed_depth));
+    seabed = seabed_shape.get();
+    p_W_bed = Vector3::Zero();
+  } else {
+    MeshImport import;
+    import.path = bed.path;
+    const TriangleMesh terrain = LoadMesh(import).mesh;
+    if (bed.shape == SeabedMeshSpec::Shape::kHeightfield) {
+      Vector3 center = Vector3::Zero();
+      seabed_mesh_shape =
+          MakeHeightfieldShape(SampleHeightGrid(terrain, bed.spacing, bed.path.string()), &center);
+      p_W_bed += center;
+    } else {
+      seabed_mesh_shape = MakeTriangleMeshShape(terrain);
+    }
+    seabed = seabed_mesh_shape.shape();
+  }
+  btRigidBody::btRigidBodyConstructionInfo seabed_info(0, nullptr, seabed);
+  seabed_info.m_startWorldTransform = ToTransform(Matrix3::Identity(), p_W_bed);
+  seabed_body = std::make_unique<btRigidBody>(seabed_info);
   seabed_body->setFriction(btScalar(sc.seabed_friction));
+  sc_seabed_depth = sc.seabed_depth;
   world->addRigidBody(seabed_body.get());
 }
 
@@ -108,9 +132,23 @@ DockingWorld::~DockingWorld() {
   world->removeRigidBody(seabed_body.get());
 }
 
-void DockingWorld::BuildMeshes(const Scenario& sc, const VehicleModel& model) {
+void DockingWorld::BuildMeshes(const Scenario& sc, const VehicleModel& model,
+                               const VehicleGeometry* geometry) {
   meshes = sc.collision == CollisionModel::kMeshes;
   if (!meshes) return;
+  // The DSRV's mesh, and the file and line that named it.
+  const bool override_mesh = !sc.dsrv.mesh.empty();
+  if (!override_mesh && !geometry) {
+    throw ConfigError(sc.dsrv.vehicle_file.string(), 0, "geometry",
+                      "collision = \"meshes\" needs the DSRV's mesh: a [geometry] table here or "
+                      "[dsrv] mesh in " +
+                          sc.source);
+  }
+  const std::string dsrv_file = override_mesh ? sc.source : geometry->source;
+  const int dsrv_line = override_mesh ? sc.dsrv.mesh_line : geometry->line;
+  const std::string dsrv_field = override_mesh ? "dsrv.mesh" : "geometry.mesh";
+  const TriangleMesh dsrv_S =
+      override_mesh ? LoadMeshS(sc.dsrv.mesh, sc.dsrv.mesh_axes) : geometry->mesh_S;
   // Penetration is always recovered by split impulses, which move the bodies apart without
   // giving them velocity: Baumgarte recovery (Bullet's default for penetrations shallower than
   // 4 cm) made a 1 m/s ram on the hull rebound at 0.34 m/s.
@@ -119,15 +157,36 @@ void DockingWorld::BuildMeshes(const Scenario& sc, const VehicleModel& model) {
   seats = sc.submarine.seats;
   std::vector<Vector3> seat_centers;
   for (const SeatSpec& seat : seats) seat_centers.push_back(seat.position);
-  mesh_shapes =
-      BuildDockingShapes(LoadMeshS(sc.dsrv.mesh, sc.dsrv.mesh_axes), model.R_BS,
-                         model.mass.center_of_gravity, sc.dsrv.rim_center, sc.dsrv.rim_axis,
-                         LoadMeshS(sc.submarine.mesh, sc.submarine.mesh_axes), seat_centers);
+  try {
+    mesh_shapes = BuildDockingShapes(
+        dsrv_S, model.R_BS, model.mass.center_of_gravity, sc.dsrv.rim_center, sc.dsrv.rim_axis,
+        LoadMeshS(sc.submarine.mesh, sc.submarine.mesh_axes), seat_centers);
+  } catch (const MissingMeshPart& e) {
+    if (e.mesh() == MissingMeshPart::Mesh::kDsrv) {
+      throw ConfigError(dsrv_file, dsrv_line, dsrv_field,
+                        std::string(e.what()) + " (the scenario's dsrv.rim_center)");
+    }
+    throw ConfigError(sc.source, sc.submarine.mesh_line, "submarine.mesh",
+                      std::string(e.what()) + " (its seats: " + sc.submarine.features.string() +
+                          ", or [[submarine.seat]])");
+  }
   // Contact points are classified against the seat faces the mesh has.
   for (size_t i = 0; i < seats.size(); ++i) seats[i].position = mesh_shapes.seat_faces_S[i];
 }
 
-SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc) {
+std::optional<double> DockingWorld::SeabedDepthBelow(const Vector3& p_ned,
+                                                     const NedFrame& ned) const {
+  if (!seabed_mesh_shape.shape()) return sc_seabed_depth;
+  // A ray straight down through the seabed's whole height range.
+  const Vector3 top = ned.PositionWorld(Vector3(p_ned.x(), p_ned.y(), -1e4));
+  const Vector3 bottom = ned.PositionWorld(Vector3(p_ned.x(), p_ned.y(), 1e5));
+  btCollisionWorld::ClosestRayResultCallback hit(ToBullet(top), ToBullet(bottom));
+  world->rayTest(ToBullet(top), ToBullet(bottom), hit);
+  if (!hit.hasHit() || hit.m_collisionObject != seabed_body.get()) return std::nullopt;
+  return ned.PositionNed(ToEigen(hit.m_hitPointWorld)).z();
+}
+
+SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc, const NedFrame& ned) {
   // Submarine: capsule hull, sail box and seat discs, in its SNAME frame (the body frame).
   const SubmarineSpec& ss = sc.submarine;
   const double radius = 0.5 * ss.diameter;
@@ -155,18 +214,24 @@ SubmarineMotion DockingWorld::BuildSubmarine(const Scenario& sc) {
   motion.speed = ss.speed;
   motion.yaw_rate = ss.yaw_rate;
   if (ss.mode == SubmarineMode::kResting) {
+    const std::optional<double> below = SeabedDepthBelow(ss.position_ned, ned);
+    if (!below) {
+      throw ConfigError(sc.source, sc.seabed_mesh.line, "seabed.mesh",
+                        "the resting submarine's O is not above the seabed mesh");
+    }
+    const double bed_depth = *below;
     // On the bed: the lowest point of the listed, trimmed capsule touches the seabed.
     const Matrix3 R_NS = RotationFromEuler(ss.attitude);
     const Vector3 axis_ned = R_NS.col(0);
     const double half = 0.5 * ss.length - radius;
-    motion.position_ned.z() = sc.seabed_depth - radius - half * std::abs(axis_ned.z());
+    motion.position_ned.z() = bed_depth - radius - half * std::abs(axis_ned.z());
     if (meshes) {
       // The hull's lowest point on the bed (mesh_world.h: appendages below it are dug in).
       double lowest = -1e300;
       for (const Vector3& v : mesh_shapes.submarine_hull_points) {
         lowest = std::max(lowest, (R_NS * v).z());
       }
-      motion.position_ned.z() = sc.seabed_depth - lowest;
+      motion.position_ned.z() = bed_depth - lowest;
     }
     motion.speed = 0;
     motion.yaw_rate = 0;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
@@ -20,9 +21,11 @@
 
 #include "avalon/docking/submarine_model.h"
 #include "avalon/frames.h"
+#include "avalon/geometry/collision_shapes.h"
 #include "avalon/scenario/mesh_world.h"
 #include "avalon/scenario/scenario.h"
 #include "avalon/types.h"
+#include "avalon/vehicle_geometry.h"
 #include "avalon/vehicle_model.h"
 
 namespace avalon::internal {
@@ -44,18 +47,27 @@ constexpr double kContactDistance = 0.01;
 constexpr double kExactClearance = 0.25;
 
 struct DockingWorld {
-  /// The dynamics world with deterministic solver settings, gravity (0, 0, −g) and the seabed.
+  /// The dynamics world with deterministic solver settings, gravity (0, 0, −g) and the seabed:
+  /// the plane at the scenario's depth, or its seabed mesh (a heightfield or BVH, scenario.h).
+  /// Throws ConfigError for a bad seabed mesh.
   explicit DockingWorld(const Scenario& sc);
   ~DockingWorld();
   DockingWorld(const DockingWorld&) = delete;
   DockingWorld& operator=(const DockingWorld&) = delete;
 
   /// For collision = "meshes": loads both meshes and builds their shapes (before BuildSubmarine
-  /// and AddDsrv, which then use them). Throws ConfigError for a bad mesh file.
-  void BuildMeshes(const Scenario& sc, const VehicleModel& model);
+  /// and AddDsrv, which then use them). The DSRV's mesh is the scenario's `[dsrv] mesh` when
+  /// given, else the vehicle's [geometry] mesh (`geometry`, null when the file has none). Throws
+  /// ConfigError for a bad mesh file, a DSRV without a mesh, or a mesh lacking the skirt or a
+  /// seat (naming the file and line that named the mesh).
+  void BuildMeshes(const Scenario& sc, const VehicleModel& model, const VehicleGeometry* geometry);
   /// Builds the submarine's shape and returns where it starts: a resting boat is lowered until
-  /// its lowest point (on the meshes: its hull shell's) touches the seabed.
-  SubmarineMotion BuildSubmarine(const Scenario& sc);
+  /// its lowest point (on the meshes: its hull shell's) touches the seabed (on a seabed mesh, the
+  /// bed straight below its O). Throws ConfigError if a seabed mesh is not below it.
+  SubmarineMotion BuildSubmarine(const Scenario& sc, const NedFrame& ned);
+  /// Depth of the seabed straight below the NED point's north and east [m]: the plane's depth,
+  /// or where a ray straight down meets the seabed mesh (nullopt where it misses).
+  std::optional<double> SeabedDepthBelow(const Vector3& p_ned, const NedFrame& ned) const;
   /// Adds the submarine's body at X_WS (static when resting, kinematic when moving).
   void AddSubmarine(const Scenario& sc, const Matrix3& R_WS, const Vector3& p_W);
   /// Builds the DSRV's shape and adds its body for the vehicle's model, at the scenario's start
@@ -80,11 +92,13 @@ struct DockingWorld {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::unique_ptr<btCompoundShape> dsrv_shape;
   std::unique_ptr<btCompoundShape> sub_shape;
-  std::unique_ptr<btStaticPlaneShape> seabed_shape;
+  std::unique_ptr<btStaticPlaneShape> seabed_shape;  ///< the flat bed (no seabed mesh)
+  OwnedShape seabed_mesh_shape;                      ///< the seabed mesh's heightfield or BVH
   std::unique_ptr<btDefaultMotionState> dsrv_motion;
   std::unique_ptr<btRigidBody> dsrv_body;
   std::unique_ptr<btRigidBody> sub_body;
   std::unique_ptr<btRigidBody> seabed_body;
+  double sc_seabed_depth = 0;  ///< the scenario's seabed depth [m]
 
   // Child indices: DSRV hull 0, rim spheres [1, 1 + n); submarine hull 0, sail 1, seats [2, ...).
   int rim_first = 1;

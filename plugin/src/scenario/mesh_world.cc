@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
@@ -71,6 +73,19 @@ int LargestShell(const std::vector<TriangleMesh>& shells) {
   return best;
 }
 
+// Whether p lies within the shell's bounding box grown by kPartTolerance.
+bool Holds(const TriangleMesh& shell, const Vector3& p) {
+  const Vector3 margin = Vector3::Constant(kPartTolerance);
+  return (p.array() >= (shell.BoundsMin() - margin).array()).all() &&
+         (p.array() <= (shell.BoundsMax() + margin).array()).all();
+}
+
+std::string Point(const Vector3& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "[%.3f, %.3f, %.3f]", p.x(), p.y(), p.z());
+  return text;
+}
+
 }  // namespace
 
 DockingShapes BuildDockingShapes(const TriangleMesh& dsrv_S, const Matrix3& R_BS,
@@ -82,11 +97,14 @@ DockingShapes BuildDockingShapes(const TriangleMesh& dsrv_S, const Matrix3& R_BS
   DockingShapes out;
   // DSRV: hull, skirt (the shell nearest the rim centre), and every other shell as one hull.
   const std::vector<TriangleMesh> shells = SplitShells(dsrv_S);
-  if (shells.size() < 2) {
-    throw std::invalid_argument("the DSRV mesh needs a separate skirt shell");
-  }
   const int hull = LargestShell(shells);
-  const int skirt = NearestShell(shells, rim_center_S, hull);
+  const int skirt = shells.size() < 2 ? -1 : NearestShell(shells, rim_center_S, hull);
+  if (skirt < 0 || !Holds(shells[skirt], rim_center_S)) {
+    throw MissingMeshPart(MissingMeshPart::Mesh::kDsrv,
+                          "the DSRV mesh has no skirt: no closed shell but the hull's holds the "
+                          "rim centre " +
+                              Point(rim_center_S) + " (S, from O)");
+  }
   auto to_B = [&](const Vector3& p_S) { return Vector3(R_BS * (p_S - cg_S)); };
   auto in_B = [&](const std::vector<Vector3>& pts) {
     std::vector<Vector3> b;
@@ -130,11 +148,17 @@ DockingShapes BuildDockingShapes(const TriangleMesh& dsrv_S, const Matrix3& R_BS
 
   // Submarine: every shell convex; seats are the shells nearest the seat centres.
   const std::vector<TriangleMesh> sub_shells = SplitShells(submarine_S);
-  out.submarine_hull_points = sub_shells.at(LargestShell(sub_shells)).vertices;
+  const int sub_hull = LargestShell(sub_shells);
+  out.submarine_hull_points = sub_shells.at(sub_hull).vertices;
   std::vector<bool> is_seat(sub_shells.size(), false);
   for (const Vector3& c : seat_centers_S) {
-    const int s = NearestShell(sub_shells, c, -1);
-    if (s < 0) throw std::invalid_argument("the submarine mesh has no shell for a seat");
+    const int s = NearestShell(sub_shells, c, sub_hull);
+    if (s < 0 || !Holds(sub_shells[s], c)) {
+      throw MissingMeshPart(MissingMeshPart::Mesh::kSubmarine,
+                            "the submarine mesh has no seat: no closed shell but the hull's holds "
+                            "the seat centre " +
+                                Point(c) + " (S, from O)");
+    }
     is_seat[s] = true;
     double up = -1e300;
     for (const Vector3& v : sub_shells[s].vertices) up = std::max(up, c.z() - v.z());

@@ -9,6 +9,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "avalon/actuators/ballast.h"
 #include "avalon/actuators/propulsor.h"
 #include "avalon/actuators/thruster.h"
 #include "avalon/actuators/trim.h"
@@ -44,6 +45,31 @@ struct HandTrim {
   TrimSystem* trim = nullptr;
   double forward_fraction = 0;
 };
+
+// The scenario's `[dsrv] ballast_volume`: the water in the vehicle's one variable ballast tank at
+// the start.
+void SetStartBallast(const Scenario& sc, HydrodynamicsAction* action) {
+  BallastTank* tank = nullptr;
+  for (int i = 0; i < action->effector_count(); ++i) {
+    if (auto* t = dynamic_cast<BallastTank*>(&action->effector(i))) {
+      if (tank) {
+        throw ConfigError(sc.source, sc.dsrv.ballast_volume_line, "dsrv.ballast_volume",
+                          "the vehicle has more than one ballast tank");
+      }
+      tank = t;
+    }
+  }
+  if (!tank) {
+    throw ConfigError(sc.source, sc.dsrv.ballast_volume_line, "dsrv.ballast_volume",
+                      "the vehicle has no ballast tank");
+  }
+  if (*sc.dsrv.ballast_volume > tank->settings().capacity) {
+    throw ConfigError(
+        sc.source, sc.dsrv.ballast_volume_line, "dsrv.ballast_volume",
+        "exceeds the tank's capacity, " + std::to_string(tank->settings().capacity) + " m^3");
+  }
+  tank->SetVolume(*sc.dsrv.ballast_volume);
+}
 
 }  // namespace
 
@@ -95,9 +121,9 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
 
   // The vehicle first: the DSRV's mesh is placed in its body frame.
   Vehicle vehicle = LoadVehicle(sc.dsrv.vehicle_file, sc.dsrv.configuration);
-  m.world.BuildMeshes(sc, vehicle.model);
+  m.world.BuildMeshes(sc, vehicle.model, vehicle.geometry ? &*vehicle.geometry : nullptr);
   // The submarine's shape and start, its kinematic model, then its body at the model's pose.
-  const SubmarineMotion motion = m.world.BuildSubmarine(sc);
+  const SubmarineMotion motion = m.world.BuildSubmarine(sc, ned);
   sub_model_ = std::make_unique<SubmarineModel>(sc.submarine.model, motion);
   const Matrix3 R_WS_sub = R_WN * sub_model_->R_NS();
   const Vector3 p_W_sub = ned.PositionWorld(motion.position_ned);
@@ -124,6 +150,7 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
   dsrv_ = std::make_unique<AttachedVehicle>(AttachVehicle(std::move(vehicle), dsrv_body_, *water_));
   world_->addAction(water_.get());
   world_->addAction(&dsrv_->action());
+  if (ds.ballast_volume) SetStartBallast(sc, &dsrv_->action());
 
   // Allocator channels: every thruster and the propulsor (at zero azimuth and elevation).
   std::vector<ThrusterChannel> channels;

@@ -76,6 +76,7 @@ void ReadSubmarine(const ConfigTable& t, const std::filesystem::path& directory,
                    SubmarineSpec* sub) {
   if (t.Has("mesh")) {
     sub->mesh = Relative(t, "mesh", directory);
+    sub->mesh_line = t.LineOf("mesh");
     sub->features = t.Has("features") ? Relative(t, "features", directory)
                                       : sub->mesh.parent_path() / "features.toml";
   }
@@ -127,10 +128,24 @@ void ReadSubmarine(const ConfigTable& t, const std::filesystem::path& directory,
   t.CheckNoUnknownKeys();
 }
 
+// Whether a vehicle file has a [geometry] table (its mesh is then the DSRV's shape on the meshes).
+// A file that cannot be read is reported when the runner loads it, not here.
+bool HasGeometryTable(const std::filesystem::path& vehicle_file) {
+  try {
+    return ConfigDocument::FromFile(vehicle_file).root().contains("geometry");
+  } catch (const ConfigError&) {
+    return false;
+  }
+}
+
 void ReadDsrv(const ConfigTable& t, const std::filesystem::path& directory, DsrvSpec* d) {
   std::filesystem::path file = t.GetString("vehicle");
   d->vehicle_file = file.is_absolute() || directory.empty() ? file : directory / file;
-  if (t.Has("mesh")) d->mesh = Relative(t, "mesh", directory);
+  d->vehicle_has_geometry = HasGeometryTable(d->vehicle_file);
+  if (t.Has("mesh")) {
+    d->mesh = Relative(t, "mesh", directory);
+    d->mesh_line = t.LineOf("mesh");
+  }
   d->mesh_axes = t.GetString("mesh_axes", d->mesh_axes);
   d->configuration = t.GetString("configuration", d->configuration);
   d->position_ned = t.GetVector3("position_ned", d->position_ned);
@@ -148,6 +163,10 @@ void ReadDsrv(const ConfigTable& t, const std::filesystem::path& directory, Dsrv
   d->rim_sphere_radius = t.GetPositive("rim_sphere_radius", d->rim_sphere_radius);
   d->cabin = t.GetVector3("cabin", d->cabin);
   d->ballast = t.GetVector3("ballast", d->ballast);
+  if (t.Has("ballast_volume")) {
+    d->ballast_volume = t.GetNonNegative("ballast_volume", 0);
+    d->ballast_volume_line = t.LineOf("ballast_volume");
+  }
   d->friction = t.GetNonNegative("friction", d->friction);
   t.CheckNoUnknownKeys();
 }
@@ -332,6 +351,23 @@ Scenario Read(const ConfigDocument& doc, const std::filesystem::path& directory)
   if (std::optional<ConfigTable> t = root.FindTable("seabed")) {
     s.seabed_depth = t->GetPositive("depth", s.seabed_depth);
     s.seabed_friction = t->GetNonNegative("friction", s.seabed_friction);
+    SeabedMeshSpec& bed = s.seabed_mesh;
+    if (t->Has("mesh")) {
+      bed.path = Relative(*t, "mesh", directory);
+      bed.line = t->LineOf("mesh");
+    }
+    const std::string shape = t->GetString("shape", "heightfield");
+    if (shape == "heightfield") {
+      bed.shape = SeabedMeshSpec::Shape::kHeightfield;
+    } else if (shape == "bvh") {
+      bed.shape = SeabedMeshSpec::Shape::kBvh;
+    } else {
+      t->Fail("shape", "must be \"heightfield\" or \"bvh\"");
+    }
+    bed.spacing = t->GetPositive("spacing", bed.spacing);
+    if ((t->Has("shape") || t->Has("spacing")) && bed.path.empty()) {
+      t->Fail(t->Has("shape") ? "shape" : "spacing", "applies only to a seabed mesh (`mesh`)");
+    }
     t->CheckNoUnknownKeys();
   }
   if (std::optional<ConfigTable> t = root.FindTable("water")) {
@@ -357,13 +393,16 @@ Scenario Read(const ConfigDocument& doc, const std::filesystem::path& directory)
     ReadSubmarine(*t, directory, &s.submarine);
   }
   ReadDsrv(root.GetTable("dsrv"), directory, &s.dsrv);
-  const bool meshes = !s.submarine.mesh.empty() && !s.dsrv.mesh.empty();
+  const bool meshes =
+      !s.submarine.mesh.empty() && (!s.dsrv.mesh.empty() || s.dsrv.vehicle_has_geometry);
   s.collision = meshes ? CollisionModel::kMeshes : CollisionModel::kPrimitives;
   if (root.Has("collision")) {
     const std::string c = root.GetString("collision");
     if (c == "meshes") {
       if (!meshes) {
-        root.Fail("collision", "\"meshes\" needs [submarine] mesh and [dsrv] mesh");
+        root.Fail("collision",
+                  "\"meshes\" needs [submarine] mesh, and a DSRV mesh: [dsrv] mesh or a "
+                  "[geometry] table in the vehicle file");
       }
       s.collision = CollisionModel::kMeshes;
     } else if (c == "primitives") {

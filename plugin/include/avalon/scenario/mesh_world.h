@@ -18,6 +18,8 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <LinearMath/btScalar.h>
@@ -31,6 +33,9 @@ class btConvexShape;
 class btStridingMeshInterface;
 
 namespace avalon {
+
+/// How far outside a shell's bounding box a feature point may lie and still name it [m].
+constexpr double kPartTolerance = 0.5;
 
 struct MeshWorldSettings {
   int skirt_sectors = 8;       ///< convex pieces of the skirt ring, >= 3
@@ -75,11 +80,28 @@ struct DockingShapes {
   std::unique_ptr<btStridingMeshInterface> bvh_interface;
 };
 
+/// What BuildDockingShapes throws when a mesh lacks a part the features name (the DSRV's skirt
+/// shell at the rim centre, a submarine seat shell at a seat centre): which mesh, so that the
+/// caller can name the file and line that gave it.
+class MissingMeshPart : public std::invalid_argument {
+ public:
+  enum class Mesh { kDsrv, kSubmarine };
+  MissingMeshPart(Mesh mesh, const std::string& message)
+      : std::invalid_argument(message), mesh_(mesh) {}
+  Mesh mesh() const { return mesh_; }
+
+ private:
+  Mesh mesh_;
+};
+
 /// Builds both shapes. `dsrv_S` is the DSRV mesh in S from O (the vehicle's reference point),
 /// `R_BS` and `cg_S` the vehicle's body axes and centre of gravity; `rim_center_S` and
 /// `rim_axis_S` name where the skirt is (features.toml); `submarine_S` is the submarine mesh in
 /// its S from O, `seat_centers_S` its seat faces' centres (each seat shell is the shell nearest
-/// one of them). Throws std::invalid_argument when a mesh lacks the parts named.
+/// one of them). The skirt shell must hold the rim centre and each seat shell its seat centre
+/// within its bounds (kPartTolerance); a shell found elsewhere, or the largest shell (the hull),
+/// is no part. Throws MissingMeshPart when a mesh lacks the parts named, std::invalid_argument for
+/// bad settings or a piece too thin to be convex.
 DockingShapes BuildDockingShapes(const TriangleMesh& dsrv_S, const Matrix3& R_BS,
                                  const Vector3& cg_S, const Vector3& rim_center_S,
                                  const Vector3& rim_axis_S, const TriangleMesh& submarine_S,

@@ -45,6 +45,7 @@ struct SubmarineSpec {
   /// origin at O). With a mesh and no [[submarine.seat]], the seats are the mesh's
   /// [[submarine.hatch_seats]] from `features` (default: features.toml beside the mesh).
   std::filesystem::path mesh;
+  int mesh_line = 0;  ///< of `mesh` in the file, for messages
   std::string mesh_axes = "FLU";
   std::filesystem::path features;
   double length = 110.3;    ///< hull [m] (688 class, docs/references.md §3.3)
@@ -61,10 +62,13 @@ struct SubmarineSpec {
 };
 
 /// The DSRV's collision geometry (primitives: a capsule hull and the skirt rim as a ring of
-/// spheres) and its skirt, in S from O.
+/// spheres) and its skirt, in S from O. On the meshes its shape is the vehicle file's [geometry]
+/// mesh (avalon/vehicle_geometry.h); `mesh` here overrides it (its origin at O).
 struct DsrvSpec {
-  std::filesystem::path vehicle_file;         ///< the vehicle (model and actuators)
-  std::filesystem::path mesh;                 ///< collision mesh (`mesh`; empty: none)
+  std::filesystem::path vehicle_file;         ///< the vehicle (model, actuators, geometry)
+  bool vehicle_has_geometry = false;          ///< the vehicle file has a [geometry] table
+  std::filesystem::path mesh;                 ///< collision mesh override (`mesh`; empty: none)
+  int mesh_line = 0;                          ///< of `mesh` in the file, for messages
   std::string mesh_axes = "FLU";              ///< its axes, as SubmarineSpec::mesh_axes
   std::string configuration;                  ///< vehicle configuration, "" = the file's default
   Vector3 position_ned = Vector3(0, 0, 100);  ///< O at start [m]
@@ -79,6 +83,10 @@ struct DsrvSpec {
   double rim_sphere_radius = 0.04;            ///< [m]
   Vector3 cabin = Vector3(0, 0, 0);           ///< where rescuees sit [m], S
   Vector3 ballast = Vector3(0, 0, 0.5);       ///< variable ballast passed to the submarine [m], S
+  /// Water in the vehicle's variable ballast tank at the start [m^3] (`ballast_volume`; the
+  /// vehicle file's initial_volume when absent), and its line for messages.
+  std::optional<double> ballast_volume;
+  int ballast_volume_line = 0;
   double friction = 0.6;
 };
 
@@ -134,11 +142,27 @@ struct ScenarioCriteria {
 
 /// What the DSRV and the submarine collide as (`collision`).
 enum class CollisionModel {
-  /// "meshes": the bodies' OFF meshes (mesh_world.h). The default when both meshes are named.
+  /// "meshes": the bodies' OFF meshes (mesh_world.h). The default when the submarine's mesh is
+  /// named and the DSRV has one ([dsrv] mesh, or a [geometry] table in its vehicle file).
   kMeshes,
   /// "primitives": a capsule and rim spheres against a capsule, sail box and seat discs. The
   /// default of a file that names no meshes.
   kPrimitives,
+};
+
+/// The seabed as a mesh (`[seabed] mesh`, relative to the scenario file), in the world's ENU axes
+/// (x east, y north, z up) [m] with its origin `depth` below the water's origin on the surface.
+/// Without one the seabed is the flat plane at `depth`. A resting submarine sits on the bed found
+/// straight below its O.
+struct SeabedMeshSpec {
+  enum class Shape {
+    kHeightfield,  ///< `shape = "heightfield"`: sampled on a grid (btHeightfieldTerrainShape)
+    kBvh,          ///< `shape = "bvh"`: the exact triangles (btBvhTriangleMeshShape)
+  };
+  std::filesystem::path path;  ///< empty: the flat plane
+  int line = 0;                ///< of `mesh` in the file, for messages
+  Shape shape = Shape::kHeightfield;
+  double spacing = 1.0;  ///< heightfield grid spacing [m], > 0
 };
 
 struct Scenario {
@@ -151,6 +175,7 @@ struct Scenario {
   double telemetry_interval = 0.1;  ///< [s]; 0 = every substep
   double seabed_depth = 150.0;      ///< [m]
   double seabed_friction = 0.8;
+  SeabedMeshSpec seabed_mesh;
   WaterSettings water;
   SubmarineSpec submarine;
   DsrvSpec dsrv;
