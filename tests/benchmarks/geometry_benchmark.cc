@@ -1,13 +1,17 @@
-// Speed of the geometry subsystem's per-substep work: clipping a hull against the water plane.
-// Issue 3's budget: a 2,000-triangle hull in at most 20 µs. Run from a Release build.
+// Speed of the geometry subsystem's per-substep work: clipping a hull against the water plane
+// (issue 3's budget: a 2,000-triangle hull in at most 20 µs); and the one-off work of a vehicle
+// file's [geometry]: loading it, and its HACD collision shape uncached and cached (issue 12).
+// Run from a Release build.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "avalon/geometry/mass_properties.h"
 #include "avalon/geometry/mesh_hull.h"
 #include "avalon/geometry/triangle_mesh.h"
+#include "avalon/vehicle.h"
 #include "geometry/mesh_factory.h"
 
 namespace {
@@ -62,5 +66,45 @@ void BM_ClipDsrvHullAtTheSurface(benchmark::State& state) {
 BENCHMARK(BM_ClipDsrvHullAtTheSurface)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// The DSRV's collision shape from its vehicle file's [geometry] (MakeVehicleCollisionShape): the
+// first run, HACD with an empty cache (the README's figure), and every later one, read from the
+// cache. Wall time: HACD is single-threaded.
+void BM_VehicleCollisionShapeUncached(benchmark::State& state) {
+  avalon::Vehicle dsrv =
+      avalon::LoadVehicle(std::string(AVALON_ASSETS_DIR) + "/vehicles/dsrv.toml");
+  avalon::VehicleGeometry& g = *dsrv.geometry;
+  g.decomposition.cache_directory =
+      std::filesystem::temp_directory_path() / "avalon_bm_hacd_uncached";
+  int pieces = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::filesystem::remove_all(g.decomposition.cache_directory);
+    state.ResumeTiming();
+    const avalon::OwnedShape shape = avalon::MakeVehicleCollisionShape(g);
+    pieces = shape.part_count();
+  }
+  state.counters["pieces"] = pieces;
+  std::filesystem::remove_all(g.decomposition.cache_directory);
+}
+BENCHMARK(BM_VehicleCollisionShapeUncached)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_VehicleCollisionShapeCached(benchmark::State& state) {
+  avalon::Vehicle dsrv =
+      avalon::LoadVehicle(std::string(AVALON_ASSETS_DIR) + "/vehicles/dsrv.toml");
+  avalon::VehicleGeometry& g = *dsrv.geometry;
+  g.decomposition.cache_directory =
+      std::filesystem::temp_directory_path() / "avalon_bm_hacd_cached";
+  avalon::MakeVehicleCollisionShape(g);  // fills the cache
+  for (auto _ : state) benchmark::DoNotOptimize(avalon::MakeVehicleCollisionShape(g).part_count());
+}
+BENCHMARK(BM_VehicleCollisionShapeCached)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Loading the vehicle file with its [geometry] (mesh read, validated, checked; no HACD).
+void BM_LoadVehicleWithGeometry(benchmark::State& state) {
+  const std::string path = std::string(AVALON_ASSETS_DIR) + "/vehicles/dsrv.toml";
+  for (auto _ : state) benchmark::DoNotOptimize(avalon::LoadVehicle(path).geometry->solid.volume);
+}
+BENCHMARK(BM_LoadVehicleWithGeometry)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
