@@ -56,9 +56,11 @@ int main(int argc, char** argv) {
     if (duration > 0) scenario.duration = duration;
     if (collision == "primitives") scenario.collision = avalon::CollisionModel::kPrimitives;
     if (collision == "meshes") {
-      if (scenario.submarine.mesh.empty() || scenario.dsrv.mesh.empty()) {
+      if (scenario.submarine.mesh.empty() ||
+          (scenario.dsrv.mesh.empty() && !scenario.dsrv.vehicle_has_geometry)) {
         std::cerr << "avalon-sim: " << scenario_path
-                  << ": --collision meshes needs [submarine] mesh and [dsrv] mesh\n";
+                  << ": --collision meshes needs [submarine] mesh, and [dsrv] mesh or a "
+                     "[geometry] table in the vehicle file\n";
         return 2;
       }
       scenario.collision = avalon::CollisionModel::kMeshes;
