@@ -6,6 +6,8 @@
 // Exit status: 0 when every pass/fail criterion of the scenario holds, 1 when the scenario
 // fails, 2 for bad input (a malformed scenario or vehicle file) or an output it could not write
 // (an unwritable folder, a full disk). An output appears under its name only when complete.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "avalon/error.h"
+#include "avalon/scenario/mission.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/scenario/scenario.h"
 #include "output/safe_output.h"
@@ -62,6 +65,31 @@ int main(int argc, char** argv) {
         return 2;
       }
       scenario.collision = avalon::CollisionModel::kMeshes;
+    }
+    if (scenario.mission) {
+      // A rescue mission (docs/mission.md): its own summary; passes when the crew is out.
+      avalon::MissionRunner mission(std::move(scenario));
+      std::optional<avalon::OutputFile> telemetry;
+      if (!telemetry_path.empty()) {
+        telemetry.emplace(telemetry_path);
+        mission.runner().SetTelemetry(&telemetry->stream());
+      }
+      std::optional<avalon::OutputFile> summary_file;
+      if (!summary_path.empty()) summary_file.emplace(summary_path);
+      const auto wall_start = std::chrono::steady_clock::now();
+      mission.Run();
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      const avalon::MissionSummary summary = mission.Summary();
+      if (telemetry) telemetry->Commit();
+      if (summary_file) {
+        avalon::WriteMissionSummary(summary, summary_file->stream());
+        summary_file->Commit();
+      }
+      if (!quiet) avalon::WriteMissionSummary(summary, std::cout);
+      std::fprintf(stderr, "avalon-sim: simulated %.0f s in %.1f s wall (%.0fx real time)\n",
+                   summary.time, wall, summary.time / std::max(wall, 1e-9));
+      return summary.passed ? 0 : 1;
     }
     avalon::ScenarioRunner runner(std::move(scenario));
     if (!plots_dir.empty()) {

@@ -11,3 +11,10 @@ foreach(benchmark avalon_scenario_benchmark avalon_mesh_world_benchmark)
     target_link_libraries(${benchmark} PRIVATE avalon::docking)
   endif()
 endforeach()
+# The rescue mission (MOSUB to the disabled submarine and back until the crew is out), and its
+# speed without rendering.
+avalon_add_test(avalon_mission_tests SOURCES mission_test.cc LIBS avalon::docking)
+avalon_add_benchmark(avalon_mission_benchmark ${PROJECT_SOURCE_DIR}/tests/benchmarks/mission_benchmark.cc)
+if(TARGET avalon_mission_benchmark)
+  target_link_libraries(avalon_mission_benchmark PRIVATE avalon::docking)
+endif()

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "avalon/water.h"
 
@@ -92,10 +94,15 @@ std::optional<SettingProblem> CheckMatingSettings(const MatingSettings& settings
   Require(settings.rescuee_mass >= 0, "rescuee_mass must be >= 0");
   Require(settings.transfer_interval > 0, "transfer_interval must be > 0");
   Require(settings.clear_height > 0, "clear_height must be > 0");
+  Require(settings.ballast_limit >= 0, "ballast_limit must be >= 0");
   return problem;
 }
 
-MatingMonitor::MatingMonitor(const MatingSettings& settings) : settings_(settings) {
+MatingMonitor::MatingMonitor(const MatingSettings& settings)
+    : MatingMonitor(settings, std::vector<MatingEvent>()) {}
+
+MatingMonitor::MatingMonitor(const MatingSettings& settings, std::vector<MatingEvent>&& log)
+    : settings_(settings), events_(std::move(log)) {
   if (const std::optional<SettingProblem> problem = CheckMatingSettings(settings))
     throw std::invalid_argument("MatingSettings: " + problem->field + " " + problem->message);
   const SkirtSettings& s = settings.skirt;
@@ -103,7 +110,21 @@ MatingMonitor::MatingMonitor(const MatingSettings& settings) : settings_(setting
   seal_.water_volume = s.volume;
   phase_time_.fill(-1.0);
   phase_time_[int(MatingPhase::kFree)] = 0;
-  events_.reserve(kMaxEvents);
+  events_.clear();
+  if (events_.capacity() < size_t(kMaxEvents)) events_.reserve(kMaxEvents);
+}
+
+void MatingMonitor::Restart(const MatingSettings& settings, int rescuees_aboard) {
+  if (rescuees_aboard < 0)
+    throw std::invalid_argument("MatingMonitor::Restart: rescuees aboard must be >= 0");
+  // The log's storage is kept, so that a restart between substeps does not allocate.
+  std::vector<MatingEvent> log = std::move(events_);
+  *this = MatingMonitor(settings, std::move(log));
+  rescuees_aboard_ = rescuees_aboard;
+}
+
+double MatingMonitor::ballast_passed() const {
+  return std::min(transferred_mass(), settings_.ballast_limit);
 }
 
 double MatingMonitor::HoldDownForce() const {
@@ -428,14 +449,23 @@ void MatingMonitor::Update(double time, double dt, const MatingGeometry& g) {
           Enter(time, MatingPhase::kTransfer, "hatches open, trunk at one atmosphere");
         }
       } else {
-        if (rescuees_aboard_ < settings_.rescuees && time >= next_transfer_) {
+        if (settings_.offload) {
+          // Out to the mother submarine, and the ballast water back in with each of them.
+          if (rescuees_aboard_ > 0 && time >= next_transfer_) {
+            --rescuees_aboard_;
+            next_transfer_ += settings_.transfer_interval;
+          }
+          if (rescuees_aboard_ == 0 && settings_.automatic) {
+            Enter(time, MatingPhase::kFlooding, "offload complete: no rescuees aboard");
+          }
+        } else if (rescuees_aboard_ < settings_.rescuees && time >= next_transfer_) {
           ++rescuees_aboard_;
           next_transfer_ += settings_.transfer_interval;
         }
-        if (rescuees_aboard_ >= settings_.rescuees && settings_.automatic) {
+        if (!settings_.offload && rescuees_aboard_ >= settings_.rescuees && settings_.automatic) {
           Enter(time, MatingPhase::kFlooding,
-                "transfer complete: %d rescuees (%.0f kg) aboard, as much ballast passed over",
-                rescuees_aboard_, transferred_mass());
+                "transfer complete: %d rescuees (%.0f kg) aboard, %.0f kg of ballast passed over",
+                rescuees_aboard_, transferred_mass(), ballast_passed());
         }
       }
       break;
@@ -495,7 +525,8 @@ void SkirtHoldDown::Step(const EffectorContext& ctx, EffectorOutput* out) {
   const double moved = monitor_.transferred_mass();
   if (moved > 0) {
     out->point_masses.push_back({moved, cabin_S_});
-    out->point_masses.push_back({-moved, ballast_S_});
+    const double ballast = monitor_.ballast_passed();
+    if (ballast > 0) out->point_masses.push_back({-ballast, ballast_S_});
   }
 }
 

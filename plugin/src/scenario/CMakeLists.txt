@@ -4,6 +4,8 @@
 target_sources(avalon_docking PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/docking_world.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh_world.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/mission.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/mission_file.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/runner.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/summary.cc

@@ -105,6 +105,7 @@ DockingWorld::DockingWorld(const Scenario& sc) {
 DockingWorld::~DockingWorld() {
   if (dsrv_body) world->removeRigidBody(dsrv_body.get());
   if (sub_body) world->removeRigidBody(sub_body.get());
+  if (mother_body) world->removeRigidBody(mother_body.get());
   world->removeRigidBody(seabed_body.get());
 }
 
@@ -189,6 +190,17 @@ void DockingWorld::AddSubmarine(const Scenario& sc, const Matrix3& R_WS_sub,
     sub_body->setActivationState(DISABLE_DEACTIVATION);
   }
   world->addRigidBody(sub_body.get());
+}
+
+void DockingWorld::AddMother(const Matrix3& R_WS, const Vector3& p_W) {
+  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, mesh_shapes.submarine.get());
+  info.m_startWorldTransform = ToTransform(R_WS, p_W);
+  info.m_friction = btScalar(0.8);
+  mother_body = std::make_unique<btRigidBody>(info);
+  mother_body->setCollisionFlags(mother_body->getCollisionFlags() |
+                                 btCollisionObject::CF_KINEMATIC_OBJECT);
+  mother_body->setActivationState(DISABLE_DEACTIVATION);
+  world->addRigidBody(mother_body.get());
 }
 
 btRigidBody* DockingWorld::AddDsrv(const Scenario& sc, const VehicleModel& model,

@@ -58,6 +58,9 @@ struct DockingWorld {
   SubmarineMotion BuildSubmarine(const Scenario& sc);
   /// Adds the submarine's body at X_WS (static when resting, kinematic when moving).
   void AddSubmarine(const Scenario& sc, const Matrix3& R_WS, const Vector3& p_W);
+  /// Adds the mission's mother submarine as a kinematic body at X_WS, on the submarine's mesh
+  /// shape (the meshes only).
+  void AddMother(const Matrix3& R_WS, const Vector3& p_W);
   /// Builds the DSRV's shape and adds its body for the vehicle's model, at the scenario's start
   /// pose and velocity. Returns the body.
   btRigidBody* AddDsrv(const Scenario& sc, const VehicleModel& model, const NedFrame& ned);
@@ -83,7 +86,8 @@ struct DockingWorld {
   std::unique_ptr<btStaticPlaneShape> seabed_shape;
   std::unique_ptr<btDefaultMotionState> dsrv_motion;
   std::unique_ptr<btRigidBody> dsrv_body;
-  std::unique_ptr<btRigidBody> sub_body;
+  std::unique_ptr<btRigidBody> sub_body;     ///< the target submarine: mating, clearance
+  std::unique_ptr<btRigidBody> mother_body;  ///< the other one, when there are two
   std::unique_ptr<btRigidBody> seabed_body;
 
   // Child indices: DSRV hull 0, rim spheres [1, 1 + n); submarine hull 0, sail 1, seats [2, ...).

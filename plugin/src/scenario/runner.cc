@@ -60,6 +60,13 @@ struct ScenarioRunner::Impl {
   bool match_attitude = true;
   bool athwartships = false;
 
+  // The mission's second submarine: the one that is not the target now (sub_body_ and
+  // sub_model_ are the target), and whether the target is the mother.
+  std::unique_ptr<SubmarineModel> other_model;
+  btRigidBody* other_body = nullptr;
+  bool target_is_mother = false;
+  double shaft_energy = 0;  // [J]
+
   bool hand_engaged = false;
   std::vector<HandShaft> hand_shafts;
   std::vector<HandTrim> hand_trims;
@@ -103,6 +110,19 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
   const Vector3 p_W_sub = ned.PositionWorld(motion.position_ned);
   m.world.AddSubmarine(sc, R_WS_sub, p_W_sub);
   sub_body_ = m.world.sub_body.get();
+  if (sc.mother) {
+    if (!m.world.meshes) {
+      throw ConfigError(sc.source, 0, "mother", "a mother submarine needs collision = \"meshes\"");
+    }
+    SubmarineMotion mother;
+    mother.position_ned = sc.mother->position_ned;
+    mother.attitude = sc.mother->attitude;
+    mother.speed = sc.mother->speed;
+    mother.yaw_rate = sc.mother->yaw_rate;
+    m.other_model = std::make_unique<SubmarineModel>(sc.mother->model, mother);
+    m.world.AddMother(R_WN * m.other_model->R_NS(), ned.PositionWorld(mother.position_ned));
+    m.other_body = m.world.mother_body.get();
+  }
 
   // DSRV: the vehicle file's model and actuators on its body.
   const DsrvSpec& ds = sc.dsrv;
@@ -184,6 +204,8 @@ ScenarioRunner::~ScenarioRunner() {
 
 int ScenarioRunner::rim_contact_points() const { return impl_->contacts.rim_contacts; }
 
+double ScenarioRunner::contact_impulse() const { return impl_->contacts.impulse; }
+
 const VehicleState& ScenarioRunner::dsrv_state() const { return dsrv_->action().state(); }
 
 bool ScenarioRunner::finished() const { return time_ >= scenario_.duration - 0.5 * substep_; }
@@ -193,17 +215,72 @@ BodyPose ScenarioRunner::dsrv_pose() const {
   return {ToEigen(X.getBasis()), ToEigen(X.getOrigin())};
 }
 
-BodyPose ScenarioRunner::submarine_pose() const {
+BodyPose ScenarioRunner::TargetPose() const {
   const btTransform& X = sub_body_->getWorldTransform();
   return {ToEigen(X.getBasis()), ToEigen(X.getOrigin())};
 }
 
+BodyPose ScenarioRunner::submarine_pose() const {
+  const btRigidBody* body = impl_->target_is_mother ? impl_->other_body : sub_body_;
+  const btTransform& X = body->getWorldTransform();
+  return {ToEigen(X.getBasis()), ToEigen(X.getOrigin())};
+}
+
+const SubmarineModel& ScenarioRunner::submarine() const {
+  return impl_->target_is_mother ? *impl_->other_model : *sub_model_;
+}
+
+btRigidBody* ScenarioRunner::submarine_body() {
+  return impl_->target_is_mother ? impl_->other_body : sub_body_;
+}
+
+const btRigidBody* ScenarioRunner::submarine_body() const {
+  return impl_->target_is_mother ? impl_->other_body : sub_body_;
+}
+
+bool ScenarioRunner::has_mother() const { return impl_->other_model != nullptr; }
+
+const SubmarineModel& ScenarioRunner::mother() const {
+  return impl_->target_is_mother ? *sub_model_ : *impl_->other_model;
+}
+
+const btRigidBody* ScenarioRunner::mother_body() const {
+  return impl_->target_is_mother ? sub_body_ : impl_->other_body;
+}
+
+BodyPose ScenarioRunner::mother_pose() const {
+  const btTransform& X = mother_body()->getWorldTransform();
+  return {ToEigen(X.getBasis()), ToEigen(X.getOrigin())};
+}
+
+void ScenarioRunner::CommandMother(double speed, double yaw_rate) {
+  SubmarineModel& model = impl_->target_is_mother ? *sub_model_ : *impl_->other_model;
+  model.Command(speed, yaw_rate);
+}
+
+void ScenarioRunner::SetTargetMother(bool mother) {
+  Impl& m = *impl_;
+  if (mother == m.target_is_mother || !m.other_model) return;
+  std::swap(sub_model_, m.other_model);
+  std::swap(sub_body_, m.other_body);
+  std::swap(m.world.sub_body, m.world.mother_body);
+  m.target_is_mother = mother;
+}
+
+bool ScenarioRunner::target_is_mother() const { return impl_->target_is_mother; }
+
+void ScenarioRunner::RestartMating(const MatingSettings& settings) {
+  mating_->Restart(settings, mating_->rescuees_aboard());
+}
+
+double ScenarioRunner::shaft_energy() const { return impl_->shaft_energy; }
+
 Vector3 ScenarioRunner::seat_center_W() const {
-  const BodyPose X = submarine_pose();
+  const BodyPose X = TargetPose();
   return X.p_W + X.R_WB * scenario_.submarine.seats[target_seat_].position;
 }
 
-Vector3 ScenarioRunner::seat_normal_W() const { return submarine_pose().R_WB * Vector3(0, 0, -1); }
+Vector3 ScenarioRunner::seat_normal_W() const { return TargetPose().R_WB * Vector3(0, 0, -1); }
 
 SeatTarget ScenarioRunner::CurrentSeat() const {
   const NedFrame& ned = water_->ned();
@@ -259,10 +336,15 @@ void ScenarioRunner::SetOperatorControls(const OperatorControls& controls) {
 }
 
 void ScenarioRunner::ApplyTimeline() {
-  Impl& m = *impl_;
   while (next_event_ < scenario_.timeline.size() &&
          scenario_.timeline[next_event_].time <= time_ + 0.5 * substep_) {
-    const TimelineEntry& e = scenario_.timeline[next_event_++];
+    Command(scenario_.timeline[next_event_++]);
+  }
+}
+
+void ScenarioRunner::Command(const TimelineEntry& e) {
+  Impl& m = *impl_;
+  {
     switch (e.kind) {
       case TimelineEntry::Kind::kGoalOff:
         autopilot_->SetOff();
@@ -339,14 +421,19 @@ void ScenarioRunner::ApplyTimeline() {
 }
 
 void ScenarioRunner::MoveSubmarine() {
-  if (scenario_.submarine.mode != SubmarineMode::kMoving) return;
   // Heun step of the thesis model, then the kinematic body's pose for the end of the substep;
   // Bullet derives its velocity from the change (btRigidBody::saveKinematicState).
-  sub_model_->Step(substep_);
   const NedFrame& ned = water_->ned();
-  const Matrix3 R_WS = ned.R_WN() * sub_model_->R_NS();
-  sub_body_->setWorldTransform(
-      ToTransform(R_WS, ned.PositionWorld(sub_model_->motion().position_ned)));
+  auto move = [&](SubmarineModel& model, btRigidBody* body) {
+    model.Step(substep_);
+    const Matrix3 R_WS = ned.R_WN() * model.R_NS();
+    body->setWorldTransform(ToTransform(R_WS, ned.PositionWorld(model.motion().position_ned)));
+  };
+  Impl& m = *impl_;
+  const bool sub_moving = scenario_.submarine.mode == SubmarineMode::kMoving;
+  // The mother always moves; the scenario's submarine when its mode says so.
+  if (m.target_is_mother || sub_moving) move(*sub_model_, sub_body_);
+  if (m.other_model && (!m.target_is_mother || sub_moving)) move(*m.other_model, m.other_body);
 }
 
 void ScenarioRunner::UpdateControls() {
@@ -393,6 +480,8 @@ void ScenarioRunner::Step() {
   world_->stepSimulation(btScalar(substep_), 0, btScalar(substep_));
   ++step_count_;
   time_ = double(step_count_) / scenario_.substeps_per_second;
+  for (const Channel& c : m.channels)
+    m.shaft_energy += std::max(0.0, c.thruster->power()) * substep_;
   m.contacts = m.world.ReadContacts(target_seat_);
   if (m.contacts.hull_contact) hull_contact_ = true;
   peak_impulse_ = std::max(peak_impulse_, m.contacts.impulse);

@@ -9,6 +9,7 @@
 
 #include "avalon/error.h"
 #include "internal/config_reader.h"
+#include "scenario/mission_file.h"
 
 namespace avalon {
 namespace {
@@ -185,6 +186,7 @@ void ReadMating(const ConfigTable& t, MatingSettings* m) {
   m->rescuee_mass = t.GetDouble("rescuee_mass", m->rescuee_mass);
   m->transfer_interval = t.GetDouble("transfer_interval", m->transfer_interval);
   m->clear_height = t.GetDouble("clear_height", m->clear_height);
+  m->ballast_limit = t.GetDouble("ballast_limit", m->ballast_limit);
   t.CheckNoUnknownKeys();
   if (const std::optional<SettingProblem> problem = CheckMatingSettings(*m)) {
     const std::string& field = problem->field;
@@ -355,6 +357,28 @@ Scenario Read(const ConfigDocument& doc, const std::filesystem::path& directory)
   }
   if (std::optional<ConfigTable> t = root.FindTable("submarine")) {
     ReadSubmarine(*t, directory, &s.submarine);
+  }
+  if (std::optional<ConfigTable> t = root.FindTable("mother")) {
+    s.mother.emplace();
+    ReadSubmarine(*t, directory, &*s.mother);
+    if (s.mother->mode != SubmarineMode::kMoving) t->Fail("mode", "the mother must be \"moving\"");
+    if (s.mother->mesh != s.submarine.mesh) {
+      t->Fail("mesh", "the mother submarine must use the [submarine] mesh");
+    }
+  }
+  if (std::optional<ConfigTable> t = root.FindTable("mission")) {
+    s.mission = internal::ReadMissionSettings(*t);
+    if (!s.mother) t->FailTable("a mission needs a [mother] submarine");
+    for (const std::string* seat : {&s.mission->mother_seat, &s.mission->rescue_seat}) {
+      const bool known = std::any_of(s.submarine.seats.begin(), s.submarine.seats.end(),
+                                     [&](const SeatSpec& k) { return k.name == *seat; });
+      if (!known) {
+        t->Fail(seat == &s.mission->mother_seat ? "mother_seat" : "rescue_seat",
+                "the submarine has no seat '" + *seat + "'");
+      }
+    }
+  } else if (s.mother) {
+    root.Fail("mother", "a [mother] submarine needs a [mission]");
   }
   ReadDsrv(root.GetTable("dsrv"), directory, &s.dsrv);
   const bool meshes = !s.submarine.mesh.empty() && !s.dsrv.mesh.empty();

@@ -92,6 +92,12 @@ struct MatingSettings {
   double rescuee_mass = 80.0;      ///< each [kg]
   double transfer_interval = 5.0;  ///< one person through the hatch every [s]
   double clear_height = 0.5;       ///< rim this far above the seat counts as lifted clear [m]
+  /// Most variable ballast water passed the other way [kg], >= 0: the real DSRV's 1,905 kg
+  /// (docs/references.md §3.1). Rescuees beyond it are not compensated.
+  double ballast_limit = 1905.0;
+  /// TRANSFER takes rescuees out of the DSRV (to a mother submarine), one every
+  /// `transfer_interval`, until none are aboard, and the ballast water comes back with them.
+  bool offload = false;
 };
 
 /// A setting outside its range: `field` as MatingSettings names it ("rescuees",
@@ -161,6 +167,11 @@ class MatingMonitor {
   /// or allocates (the event log holds a fixed number of entries; later ones are dropped).
   void Update(double time, double dt, const MatingGeometry& geometry);
 
+  /// Starts the next mating of a mission at FREE, with `rescuees_aboard` people already in the
+  /// DSRV (from the last one): the phases, timers, results and log start afresh. Throws
+  /// std::invalid_argument as the constructor does, or for a negative count.
+  void Restart(const MatingSettings& settings, int rescuees_aboard);
+
   // Commands, for manual operation (MatingSettings::automatic = false) or to abort.
   // Each returns false, with the reason in the log, if the phase does not allow it.
   bool RequestDewater(double time);
@@ -201,6 +212,8 @@ class MatingMonitor {
   int rescuees_aboard() const { return rescuees_aboard_; }
   /// Mass moved into the DSRV (rescuees) and out of it (ballast) so far [kg].
   double transferred_mass() const { return rescuees_aboard_ * settings_.rescuee_mass; }
+  /// Variable ballast water passed out for them [kg]: the transferred mass, up to ballast_limit.
+  double ballast_passed() const;
   /// Time of the first entry into each phase [s], or a negative number if never entered.
   double phase_time(MatingPhase phase) const { return phase_time_[int(phase)]; }
   const std::vector<MatingEvent>& events() const { return events_; }
@@ -210,6 +223,8 @@ class MatingMonitor {
   static constexpr int kMaxEvents = 64;
 
  private:
+  /// Takes `log` as the event log's storage (emptied; reserved to kMaxEvents if smaller).
+  MatingMonitor(const MatingSettings& settings, std::vector<MatingEvent>&& log);
   void Enter(double time, MatingPhase to, const char* format, ...);
   void Note(double time, const char* format, ...);
   void Fail(double time, MatingPhase to, const char* format, ...);
@@ -264,7 +279,8 @@ class MatingMonitor {
 /// and only while the rim touches the seat (without the contact nothing would return it: work from
 /// nothing); and the dry skirt's buoyancy −ρ V_dry g at the skirt's centroid, an ordinary force.
 /// Also carries the transferred mass: rescuees at `cabin_S`, and as much variable ballast water
-/// passed out of the tank at `ballast_S` (part of the dry mass), a negative point mass there.
+/// (MatingMonitor::ballast_passed, at most ballast_limit) passed out of the tank at `ballast_S`
+/// (part of the dry mass), a negative point mass there.
 class SkirtHoldDown final : public Effector {
  public:
   /// @param rim_center_S, rim_axis_S the rim's centre [m] and unit axis out of the skirt, S.

@@ -104,15 +104,41 @@ class ScenarioRunner {
   void SetCurrent(const CurrentSettings& current);
   btRigidBody* dsrv_body() { return dsrv_body_; }
   const btRigidBody* dsrv_body() const { return dsrv_body_; }
-  btRigidBody* submarine_body() { return sub_body_; }
-  const btRigidBody* submarine_body() const { return sub_body_; }
+  /// The scenario's [submarine] body, whichever submarine is the target.
+  btRigidBody* submarine_body();
+  const btRigidBody* submarine_body() const;
   AttachedVehicle& dsrv() { return *dsrv_; }
   const AttachedVehicle& dsrv() const { return *dsrv_; }
   const VehicleState& dsrv_state() const;
   BodyPose dsrv_pose() const;
   BodyPose submarine_pose() const;
-  /// The submarine's kinematic model (also holds the resting boat's pose).
-  const SubmarineModel& submarine() const { return *sub_model_; }
+  /// The submarine's kinematic model (also holds the resting boat's pose): the scenario's
+  /// [submarine], whichever submarine is the target.
+  const SubmarineModel& submarine() const;
+
+  // The rescue mission's mother submarine (Scenario::mother; MissionRunner drives these).
+  bool has_mother() const;
+  /// Its kinematic model and body; has_mother() must hold.
+  const SubmarineModel& mother() const;
+  const btRigidBody* mother_body() const;
+  BodyPose mother_pose() const;
+  /// Orders the mother's speed [m/s] and yaw rate [rad/s] (SubmarineModel::Command).
+  void CommandMother(double speed, double yaw_rate);
+  /// Makes the mother (true) or the scenario's submarine (false) the target: the submarine whose
+  /// seats the guidance lands on, whose contacts the mating monitor reads and whose hull the
+  /// clearance is measured to. Call between substeps; has_mother() must hold for true.
+  void SetTargetMother(bool mother);
+  bool target_is_mother() const;
+  /// Starts a new mating (MatingMonitor::Restart) with the people now aboard. Between substeps;
+  /// throws std::invalid_argument for settings out of range.
+  void RestartMating(const MatingSettings& settings);
+  /// Applies one timeline entry now, as the timeline would at its time (names must exist on the
+  /// DSRV, as the scenario reader checks for the file's timeline). Never throws.
+  void Command(const TimelineEntry& entry);
+  /// Shaft energy the thrusters and the propulsor have delivered since the start [J]: the sum
+  /// over substeps of each shaft's power 2π n Q, where positive (a windmilling shaft gives none
+  /// back), times the substep.
+  double shaft_energy() const;
   const MatingMonitor& mating() const { return *mating_; }
   const Autopilot& autopilot() const { return *autopilot_; }
   /// The trim systems as the autopilot and the timeline drive them, and their reach.
@@ -125,6 +151,8 @@ class ScenarioRunner {
   double clearance() const { return clearance_; }
   /// Rim–seat contact points of the last substep (on the target seat).
   int rim_contact_points() const;
+  /// Impulse of every DSRV contact in the last substep, with anything [N·s].
+  double contact_impulse() const;
   /// The target seat's centre and outward normal in W.
   Vector3 seat_center_W() const;
   Vector3 seat_normal_W() const;
@@ -134,6 +162,7 @@ class ScenarioRunner {
  private:
   struct Impl;
   void ApplyTimeline();
+  BodyPose TargetPose() const;
   void MoveSubmarine();
   void UpdateControls();
   SeatTarget CurrentSeat() const;

@@ -19,6 +19,7 @@
 #include "avalon/docking/mating.h"
 #include "avalon/docking/submarine_model.h"
 #include "avalon/frames.h"
+#include "avalon/scenario/mission_settings.h"
 #include "avalon/types.h"
 #include "avalon/water.h"
 
@@ -153,6 +154,11 @@ struct Scenario {
   double seabed_friction = 0.8;
   WaterSettings water;
   SubmarineSpec submarine;
+  /// A second submarine (`[mother]`, the fields of [submarine]): the rescue mission's mother
+  /// submarine, moving, on the same mesh as the submarine. Only with `mission`.
+  std::optional<SubmarineSpec> mother;
+  /// The rescue mission (`[mission]`), run by MissionRunner (avalon/scenario/mission.h).
+  std::optional<MissionSettings> mission;
   DsrvSpec dsrv;
   MatingSettings mating;
   AutopilotSettings autopilot;
