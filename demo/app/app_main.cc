@@ -331,6 +331,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
       last_frame_wall = wall;
       last_frame_sim = t;
       scene->Place(session.DsrvMeshPose(), session.SubmarineMeshPose());
+      if (const auto X_mother = session.MotherMeshPose()) scene->PlaceMother(*X_mother);
       const avalon::SkirtCameraMarks marks = SkirtMarks(session, *scene);
       Picture{*renderer, *overlay, *scene}.Draw(ui, avalon::OrbitState{}, panel, &marks, o.width,
                                                 o.height, t, 1.0 / o.fps, UiScale(o, o.height),
@@ -365,6 +366,18 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   telemetry.Commit();
   const avalon::ScenarioSummary summary = session.runner().Summary();
   WriteOutputs(summary, out_dir / "summary.txt", o.quiet);
+  // A rescue mission also writes its own summary (docs/mission.md), and passes by it.
+  bool passed = summary.passed;
+  if (const avalon::MissionRunner* mission = session.mission()) {
+    const avalon::MissionSummary mission_summary = mission->Summary();
+    avalon::OutputFile file((out_dir / "mission.txt").string());
+    avalon::WriteMissionSummary(mission_summary, file.stream());
+    file.Commit();
+    std::cerr << "  mission:   " << (out_dir / "mission.txt").string() << " ("
+              << mission_summary.rescued << " of " << mission_summary.crew << " rescued in "
+              << mission_summary.trips.size() << " trips)\n";
+    passed = mission_summary.passed;
+  }
   std::vector<std::string> plots;
   if (o.plots) {
     plots =
@@ -382,7 +395,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   std::cerr << "  summary:   " << (out_dir / "summary.txt").string() << "\n";
   for (const std::string& path : plots) std::cerr << "  plot:      " << path << "\n";
   if (dis) std::cerr << "  DIS:       " << dis->pdus_sent() << " PDUs sent\n";
-  return summary.passed ? 0 : 1;
+  return passed ? 0 : 1;
 }
 
 // Instructor station, headless: listen for --duration wall seconds and record what arrives.
@@ -509,6 +522,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
       }
       session->FillPanel(&panel);
       scene.Place(session->DsrvMeshPose(), session->SubmarineMeshPose());
+      if (const auto X_mother = session->MotherMeshPose()) scene.PlaceMother(*X_mother);
       if (session->finished() && !reported) {
         reported = true;
         summary = session->runner().Summary();

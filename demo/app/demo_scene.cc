@@ -86,6 +86,11 @@ void DemoScene::Place(const Eigen::Isometry3d& X_W_dsrv, const Eigen::Isometry3d
   submarine_pose_ = X_W_submarine;
 }
 
+void DemoScene::PlaceMother(const Eigen::Isometry3d& X_W_mother) {
+  scene_.SetPose(remote_submarines_.front(), X_W_mother);
+  scene_.SetVisible(remote_submarines_.front(), true);
+}
+
 void DemoScene::HideVehicles() {
   scene_.SetVisible(ids_.dsrv, false);
   scene_.SetVisible(ids_.lamps, false);

@@ -38,6 +38,9 @@ class DemoScene {
   /// of local vehicles: DSRVs as the DSRV (the first one carries the floodlights), submarines as
   /// the submarine, anything else as a grey box. Returns how many are drawn.
   int PlaceRemote(const std::vector<RemoteEntity>& entities, const Eigen::Matrix3d& R_WN);
+  /// Shows a second submarine (the rescue mission's mother) at its mesh-frame pose in W, with
+  /// the first model of the remote pool.
+  void PlaceMother(const Eigen::Isometry3d& X_W_mother);
   /// Hides every vehicle (before anything has been received).
   void HideVehicles();
 

@@ -38,7 +38,9 @@ Eigen::Isometry3d MeshPoseFromSname(const Matrix3& R_WS, const Vector3& p_WoO_W)
   return X;
 }
 
-DemoSession::DemoSession(Scenario scenario) : runner_(std::move(scenario)) {
+DemoSession::DemoSession(Scenario scenario)
+    : runner_(scenario.mission ? MissionStart(std::move(scenario)) : std::move(scenario)) {
+  if (runner_.scenario().mission) mission_ = std::make_unique<MissionRunner>(runner_);
   preset_current_ = runner_.water().settings().current;
   const bool has_current =
       preset_current_.velocity_ned.norm() > 1e-6 || !preset_current_.profile.empty();
@@ -235,6 +237,7 @@ void DemoSession::FillPanel(InstrumentPanel* panel) const {
   panel->ballast_rate = operator_.ballast_rate;
   const MatingMonitor& mating = runner_.mating();
   panel->mating_state = std::string(MatingPhaseName(mating.phase()));
+  if (mission_) panel->mating_state += " | " + mission_->Caption();
   // Absolute pressure in the skirt: one atmosphere plus the sea's gauge pressure at the seat,
   // less what the dewatering pump has taken out (ΔP).
   const Water& water = runner_.water();
@@ -256,6 +259,12 @@ Eigen::Isometry3d DemoSession::DsrvMeshPose() const {
 Eigen::Isometry3d DemoSession::SubmarineMeshPose() const {
   // The submarine's body frame is its SNAME frame at O (runner.h).
   const BodyPose pose = runner_.submarine_pose();
+  return MeshPoseFromSname(pose.R_WB, pose.p_W);
+}
+
+std::optional<Eigen::Isometry3d> DemoSession::MotherMeshPose() const {
+  if (!runner_.has_mother()) return std::nullopt;
+  const BodyPose pose = runner_.mother_pose();
   return MeshPoseFromSname(pose.R_WB, pose.p_W);
 }
 

@@ -9,10 +9,13 @@
 #pragma once
 
 #include <array>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Geometry>
 
+#include "avalon/scenario/mission.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/scenario/scenario.h"
 #include "avalon/vehicle_state.h"
@@ -51,9 +54,12 @@ class DemoSession {
   const ScenarioRunner& runner() const { return runner_; }
   const OperatorSettings& operator_settings() const { return operator_; }
 
-  /// Steps the simulation up to `time` [s] (clamped to the scenario's duration).
-  void AdvanceTo(double time) { runner_.Advance(time); }
-  bool finished() const { return runner_.finished(); }
+  /// Steps the simulation up to `time` [s] (clamped to the scenario's duration). A scenario with
+  /// a [mission] runs as the rescue mission (avalon/scenario/mission.h), which ends when done.
+  void AdvanceTo(double time) { mission_ ? mission_->Advance(time) : runner_.Advance(time); }
+  bool finished() const { return mission_ ? mission_->finished() : runner_.finished(); }
+  /// The rescue mission, or nullptr.
+  const MissionRunner* mission() const { return mission_.get(); }
 
   /// Applies a command meant for the vehicles (ApplyUiCommand returned false for it). A vehicle
   /// command switches the autopilot off first, as taking the controls does. Returns a short
@@ -69,6 +75,8 @@ class DemoSession {
   /// Poses of the DSRV and the submarine in the world, in the mesh convention (FLU, origin O).
   Eigen::Isometry3d DsrvMeshPose() const;
   Eigen::Isometry3d SubmarineMeshPose() const;
+  /// The mission's mother submarine, if there is one.
+  std::optional<Eigen::Isometry3d> MotherMeshPose() const;
   /// The submarine's state for DIS (pose and velocity; mass properties left at zero).
   VehicleState SubmarineState() const;
 
@@ -78,6 +86,7 @@ class DemoSession {
   void ToggleThruster(int index, int direction);
 
   ScenarioRunner runner_;
+  std::unique_ptr<MissionRunner> mission_;  // drives runner_ when the scenario is a mission
   OperatorSettings operator_;
   /// What "Toggle Current" starts: the scenario's own current, or 0.5 kn from the east if it has
   /// none.
