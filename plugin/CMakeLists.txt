@@ -53,6 +53,7 @@ endif()
 # Subsystems.
 add_subdirectory(src/geometry)
 add_subdirectory(src/actuators)
+add_subdirectory(src/power)
 
 # Docking (mating, submarine, autopilot, vehicle rig, manoeuvres) and scenarios are their own
 # library on top of this one: avalon::docking.

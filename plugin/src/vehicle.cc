@@ -13,6 +13,7 @@
 #include "avalon/error.h"
 #include "internal/config_reader.h"
 #include "internal/vehicle_file_internal.h"
+#include "power/battery_table.h"
 
 namespace avalon {
 namespace {
@@ -25,6 +26,7 @@ Vehicle ParseDocument(const ConfigDocument& doc, std::string_view configuration)
   vehicle.model = internal::ParseVehicleModelDocument(doc);
   const ConfigTable root(doc.root(), doc, "");
   internal::ReadActuators(root, configuration, &vehicle);
+  internal::ReadBattery(root, &vehicle);
   return vehicle;
 }
 

@@ -213,6 +213,7 @@ VehicleModel ParseVehicleModelDocument(const ConfigDocument& doc) {
   model.source = doc.source();
   // Sections read by other subsystems (avalon/vehicle.h, avalon/geometry).
   root.MarkUsed("actuators");
+  root.MarkUsed("battery");
   root.MarkUsed("geometry");
 
   const ConfigTable vehicle = root.GetTable("vehicle");

@@ -41,7 +41,7 @@ TEST(VehicleFile, DsrvBuildsEitherConfigurationOfTheSameVehicle) {
   EXPECT_EQ(Names(vectored),
             (std::vector<std::string>{"fwd_vertical_thruster", "aft_vertical_thruster",
                                       "fwd_transverse_thruster", "aft_transverse_thruster",
-                                      "propulsor", "ballast", "trim"}));
+                                      "propulsor", "ballast", "trim", "battery"}));
   EXPECT_NE(dynamic_cast<const VectoredPropulsor*>(vectored.effectors[4].get()), nullptr);
   EXPECT_EQ(vectored.roles.rudder, "propulsor");
 
@@ -49,7 +49,7 @@ TEST(VehicleFile, DsrvBuildsEitherConfigurationOfTheSameVehicle) {
   EXPECT_EQ(Names(planes),
             (std::vector<std::string>{"propeller", "fwd_vertical_thruster", "aft_vertical_thruster",
                                       "fwd_transverse_thruster", "aft_transverse_thruster",
-                                      "rudder", "stern_plane", "ballast", "trim"}));
+                                      "rudder", "stern_plane", "ballast", "trim", "battery"}));
   EXPECT_NE(dynamic_cast<const ControlSurface*>(planes.effectors[5].get()), nullptr);
   EXPECT_EQ(planes.roles.rudder, "rudder");
   // Same hull either way.

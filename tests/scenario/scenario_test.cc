@@ -343,8 +343,8 @@ TEST(DockingScenario, TelemetryColumnsNameTheirUnits) {
   };
   const std::vector<std::string> names = split(header), values = split(last);
   ASSERT_EQ(names.size(), values.size());
-  const std::vector<std::string> units = {"_s",  "_m", "_deg", "_m_s", "_rad_s", "_kg",
-                                          "_Pa", "_N", "_N_s", "_m3",  "_m3_s",  "_N_m"};
+  const std::vector<std::string> units = {"_s", "_m",   "_deg", "_m_s",  "_rad_s", "_kg", "_Pa",
+                                          "_N", "_N_s", "_m3",  "_m3_s", "_N_m",   "_Wh", "_W"};
   for (const std::string& name : names) {
     if (name == "phase" || name == "guidance" || name == "stage" || name == "rim_contacts" ||
         name.rfind("f_", 0) == 0 || name.rfind("trim_", 0) == 0) {

@@ -13,6 +13,7 @@
 #include "avalon/actuators/thruster.h"
 #include "avalon/actuators/trim.h"
 #include "avalon/error.h"
+#include "avalon/power/battery.h"
 #include "avalon/vehicle.h"
 #include "avalon/water.h"
 #include "scenario/docking_world.h"
@@ -55,6 +56,7 @@ struct ScenarioRunner::Impl {
   internal::TelemetryWriter telemetry;
 
   std::vector<Channel> channels;
+  Battery* battery = nullptr;  // the DSRV's, if its vehicle file has [battery]
   bool refused = false;
   std::array<char, 240> refusal{};  // why the landing was refused (fixed: Step never allocates)
   bool match_attitude = true;
@@ -118,6 +120,15 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
     }
   }
 
+  if (ds.battery_capacity > 0) {
+    Battery* battery = nullptr;
+    for (auto& e : vehicle.effectors)
+      if (auto* b = dynamic_cast<Battery*>(e.get())) battery = b;
+    if (!battery)
+      throw ConfigError(sc.source, 0, "dsrv.battery_capacity_kWh",
+                        "the vehicle file " + ds.vehicle_file.string() + " has no [battery]");
+    battery->SetCapacity(ds.battery_capacity);
+  }
   mating_ = std::make_unique<MatingMonitor>(sc.mating);
   vehicle.effectors.push_back(
       std::make_unique<SkirtHoldDown>(*mating_, ds.rim_center, ds.rim_axis, ds.cabin, ds.ballast));
@@ -134,6 +145,7 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
     Thruster* t = dynamic_cast<Thruster*>(&e);
     if (auto* p = dynamic_cast<VectoredPropulsor*>(&e)) t = &p->thruster();
     if (auto* trim = dynamic_cast<TrimSystem*>(&e)) trims.push_back(trim);
+    if (auto* battery = dynamic_cast<Battery*>(&e)) m.battery = battery;
     if (!t) continue;
     const ThrusterSettings& ts = t->settings();
     const double t_max =
@@ -390,6 +402,7 @@ void ScenarioRunner::Step() {
   MoveSubmarine();
   UpdateControls();
   m.ApplyOperatorControls();
+  DrawPower();
   world_->stepSimulation(btScalar(substep_), 0, btScalar(substep_));
   ++step_count_;
   time_ = double(step_count_) / scenario_.substeps_per_second;
@@ -426,6 +439,22 @@ void ScenarioRunner::Step() {
 
   m.telemetry.Sample(*this, m.contacts);
 }
+
+void ScenarioRunner::DrawPower() {
+  Battery* battery = impl_->battery;
+  if (!battery) return;
+  // The skirt's dewatering pump draws from the battery like the ballast pump: Q ΔP over the pump
+  // efficiency (the seal state of the last substep).
+  const SkirtSealState& seal = mating_->seal();
+  battery->SetExternalLoad(seal.pump_rate * seal.pressure_difference /
+                           battery->settings().pump_efficiency);
+  // A flat battery turns no shaft.
+  if (battery->flat()) {
+    for (Channel& c : impl_->channels) c.thruster->SetRpm(0);
+  }
+}
+
+const Battery* ScenarioRunner::battery() const { return impl_->battery; }
 
 void ScenarioRunner::Advance(double until) {
   const double end = std::min(until, scenario_.duration);
@@ -470,6 +499,14 @@ ScenarioSummary ScenarioRunner::Summary() const {
     std::snprintf(text, sizeof text, "vehicle state fault at %.2f s: %s (%.3g)", state.fault_time,
                   StateFaultName(state.fault), state.fault_value);
     r.failed_criteria.push_back(text);
+  }
+  if (const Battery* battery = impl_->battery) {
+    r.has_battery = true;
+    r.battery_capacity = battery->capacity();
+    r.battery_energy = battery->energy();
+    r.energy_drawn = battery->drawn();
+    r.battery_flat_time = battery->flat_time();
+    if (battery->flat()) r.failed_criteria.push_back(BatteryFlatReason(r));
   }
   r.passed = r.failed_criteria.empty();
   return r;

@@ -149,6 +149,8 @@ void ReadDsrv(const ConfigTable& t, const std::filesystem::path& directory, Dsrv
   d->cabin = t.GetVector3("cabin", d->cabin);
   d->ballast = t.GetVector3("ballast", d->ballast);
   d->friction = t.GetNonNegative("friction", d->friction);
+  if (t.Has("battery_capacity_kWh"))
+    d->battery_capacity = t.GetPositive("battery_capacity_kWh", 0.0) * 3.6e6;
   t.CheckNoUnknownKeys();
 }
 

@@ -54,6 +54,18 @@ std::vector<std::string> FailedCriteria(const ScenarioCriteria& c, const Scenari
   return failed;
 }
 
+std::string BatteryFlatReason(const ScenarioSummary& r) {
+  constexpr double kWh = 3.6e6;
+  const EnergyUse& e = r.energy_drawn;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "battery flat at %.1f s: it had %.2f kWh usable; drawn %.2f kWh (propulsion %.2f, "
+                "thrusters %.2f, pumps %.2f, hotel %.2f, skirt pump %.2f kWh)",
+                r.battery_flat_time, r.battery_capacity / kWh, e.total() / kWh, e.propulsion / kWh,
+                e.thrusters / kWh, e.pumps / kWh, e.hotel / kWh, e.external / kWh);
+  return text;
+}
+
 void WriteSummary(const ScenarioSummary& r, std::ostream& out) {
   char line[512];
   std::snprintf(line, sizeof line, "scenario: %s\noutcome: %s\n", r.name.c_str(),
@@ -85,6 +97,17 @@ void WriteSummary(const ScenarioSummary& r, std::ostream& out) {
                 r.peak_contact_impulse, r.min_clearance, r.hull_contact ? " (hull contact)" : "",
                 r.rescuees_aboard, r.lifted_clear ? "yes" : "no");
   out << line;
+  if (r.has_battery) {
+    constexpr double kWh = 3.6e6;
+    const EnergyUse& e = r.energy_drawn;
+    std::snprintf(line, sizeof line,
+                  "battery: %.3f of %.3f kWh left; drawn %.3f kWh (propulsion %.3f, thrusters "
+                  "%.3f, pumps %.3f, hotel %.3f, skirt pump %.3f)%s\n",
+                  r.battery_energy / kWh, r.battery_capacity / kWh, e.total() / kWh,
+                  e.propulsion / kWh, e.thrusters / kWh, e.pumps / kWh, e.hotel / kWh,
+                  e.external / kWh, r.battery_flat_time >= 0 ? " FLAT" : "");
+    out << line;
+  }
   if (r.mating_failed) out << "mating failure: " << r.mating_failure << "\n";
   out << "events:\n";
   for (const MatingEvent& e : r.events) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "avalon/actuators/trim.h"
+#include "avalon/power/battery.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/water.h"
 
@@ -29,6 +30,8 @@ void TelemetryWriter::Start(std::ostream* out, const ScenarioRunner& runner) {
        "leak_m3_s,clearance_m,tau_x_N,tau_y_N,tau_z_N,tau_k_N_m,tau_m_N_m,tau_n_N_m";
   for (const std::string& name : runner.channel_names()) o << ",f_" << name;
   for (const TrimSystem* t : runner.trim().trims()) o << ",trim_" << t->name();
+  // With a [battery]: the energy left and the electric draw of the substep.
+  if (runner.battery()) o << ",battery_Wh,battery_W";
   o << "\n";
   next_ = 0;
 }
@@ -82,6 +85,10 @@ void TelemetryWriter::WriteRow(const ScenarioRunner& runner, const DockingContac
   for (size_t i = 0; i < runner.channel_names().size() && n < 3800; ++i) put(controls.fractions[i]);
   for (const TrimSystem* t : runner.trim().trims()) {
     if (n < 3800) put(t->forward_fraction());
+  }
+  if (const Battery* battery = runner.battery(); battery && n < 3800) {
+    put(battery->energy() / 3600.0);
+    put(battery->power());
   }
   n += std::snprintf(buffer + n, sizeof buffer - n, "\n");
   out_->write(buffer, std::min<int>(n, int(sizeof buffer) - 1));

@@ -2,7 +2,8 @@
 // `telemetry_interval` of the scenario. Columns (docs/docking.md): time, phase, guidance mode and
 // stage, NED position, φ θ ψ, ν, ν_r, mass, submarine pose and speed, rim height/tilt/offset, rim
 // contacts and impulse, skirt water, ΔP, hold-down, leak, clearance, desired wrench, each
-// thruster's fraction (f_<name>), each trim split (trim_<name>). Every double is written with
+// thruster's fraction (f_<name>), each trim split (trim_<name>), and with a [battery] the
+// energy left and the draw (battery_Wh, battery_W). Every double is written with
 // %.17g, so equal runs give byte-equal files.
 #pragma once
 

@@ -39,6 +39,7 @@ class btRigidBody;
 namespace avalon {
 
 class AttachedVehicle;
+class Battery;
 class Water;
 
 /// A rigid pose in the Bullet world: R_WB and p_WoBo_W of the body frame B.
@@ -117,6 +118,10 @@ class ScenarioRunner {
   const Autopilot& autopilot() const { return *autopilot_; }
   /// The trim systems as the autopilot and the timeline drive them, and their reach.
   const TrimController& trim() const { return *trim_; }
+  /// The DSRV's battery (energy left, draws by consumer, when it went flat), or nullptr when its
+  /// vehicle file has no [battery]. Besides the vehicle's own loads it carries the skirt's
+  /// dewatering pump; once flat, the runner turns every shaft to 0 rpm.
+  const Battery* battery() const;
   /// Thrust fraction [-1, 1] the autopilot asked of each allocator channel.
   const AutopilotOutputs& controls() const { return controls_; }
   /// Names of the allocator channels (thrusters and propulsor), in order.
@@ -136,6 +141,7 @@ class ScenarioRunner {
   void ApplyTimeline();
   void MoveSubmarine();
   void UpdateControls();
+  void DrawPower();
   SeatTarget CurrentSeat() const;
 
   Scenario scenario_;

@@ -80,6 +80,9 @@ struct DsrvSpec {
   Vector3 cabin = Vector3(0, 0, 0);           ///< where rescuees sit [m], S
   Vector3 ballast = Vector3(0, 0, 0.5);       ///< variable ballast passed to the submarine [m], S
   double friction = 0.6;
+  /// `battery_capacity_kWh`: replaces the vehicle file's [battery] capacity [J] (a deliberately
+  /// small battery); 0 keeps the file's.
+  double battery_capacity = 0;
 };
 
 /// A mating command of the timeline (`action = "dewater"`, `"transfer"` or `"flood"`): the

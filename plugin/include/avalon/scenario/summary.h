@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "avalon/docking/mating.h"
+#include "avalon/power/battery.h"
 #include "avalon/scenario/scenario.h"
 
 namespace avalon {
@@ -34,7 +35,16 @@ struct ScenarioSummary {
   int rescuees_aboard = 0;
   std::vector<MatingEvent> events;
   std::vector<std::string> notes;  ///< guidance messages (trim authority, ...)
+  // The DSRV's battery (avalon/power/battery.h); all zero without a [battery].
+  bool has_battery = false;
+  double battery_capacity = 0;    ///< usable energy at full charge [J]
+  double battery_energy = 0;      ///< left at the end [J]
+  EnergyUse energy_drawn;         ///< since the start, by consumer [J]
+  double battery_flat_time = -1;  ///< water clock when it went flat [s]; < 0 never
 };
+
+/// Why a run with a flat battery failed, as a sentence: when, what was drawn and by what.
+std::string BatteryFlatReason(const ScenarioSummary& summary);
 
 /// The criteria that `summary` does not meet, each as a sentence ("never reached SEALED");
 /// empty when all hold. `rescuees` is how many the scenario's mating was to take off.
