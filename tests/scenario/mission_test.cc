@@ -63,6 +63,31 @@ TEST_F(RescueMission, EveryTripsWeightStaysCompensated) {
   }
 }
 
+TEST_F(RescueMission, RescuesEveryoneOnOneBatteryCharge) {
+  const MissionSummary& s = *summary_;
+  ASSERT_TRUE(s.has_battery) << "assets/vehicles/dsrv.toml has a [battery]";
+  ASSERT_TRUE(s.passed) << text_;
+  EXPECT_GT(s.state_of_charge, 0.0);
+  double sum = 0;
+  for (const MissionTrip& t : s.trips) {
+    // The battery gives more than the shafts take (motor losses, pumps, hotel load).
+    EXPECT_GT(t.battery_energy, t.shaft_energy) << "trip " << t.number;
+    sum += t.battery_energy;
+  }
+  EXPECT_LE(sum, s.battery_energy);
+}
+
+TEST(Mission, WithASmallBatteryItFailsAndSaysWhen) {
+  Scenario sc = LoadScenario(kMission);
+  sc.dsrv.battery_capacity = 3.0 * 3.6e6;  // 3 kWh of the DSRV's 68.4
+  MissionRunner mission(std::move(sc));
+  mission.Run();
+  const MissionSummary s = mission.Summary();
+  EXPECT_FALSE(s.passed);
+  EXPECT_LT(s.rescued, 72);
+  EXPECT_NE(s.failure.find("battery flat at"), std::string::npos) << s.failure;
+}
+
 TEST_F(RescueMission, TransitsAtTwoToFourKnotsFromAtLeastFiveHundredMetres) {
   const MissionSummary& s = *summary_;
   ASSERT_FALSE(s.trips.empty());

@@ -10,6 +10,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "avalon/error.h"
+#include "avalon/power/battery.h"
 #include "avalon/water.h"
 
 namespace avalon {
@@ -231,6 +232,7 @@ void MissionRunner::BeginTrip() {
   MissionTrip& t = trips_[size_t(trip_ - 1)];
   t.start = runner_->time();
   trip_energy_start_ = runner_->shaft_energy();
+  if (const Battery* b = runner_->battery()) trip_battery_start_ = b->drawn().total();
   peak_impulse_ = 0;
   to_pick_up_ = std::min(settings_.capacity, settings_.crew - rescued_);
 }
@@ -239,6 +241,10 @@ void MissionRunner::EndTrip() {
   MissionTrip& t = trips_[size_t(trip_ - 1)];
   t.end = runner_->time();
   t.shaft_energy = runner_->shaft_energy() - trip_energy_start_;
+  if (const Battery* b = runner_->battery()) {
+    t.battery_energy = b->drawn().total() - trip_battery_start_;
+    t.state_of_charge = b->state_of_charge();
+  }
   t.peak_contact_impulse = peak_impulse_;
 }
 
@@ -258,6 +264,16 @@ void MissionRunner::Decide() {
   }
   if (mm.failed()) {
     Fail("mating with the %s failed: %s", where, mm.failure().data());
+    return;
+  }
+  if (const Battery* b = r.battery(); b && b->flat()) {
+    const EnergyUse& d = b->drawn();
+    Fail(
+        "battery flat at %.0f s in %s (trip %d, %d of %d rescued): %.1f kWh drawn, propulsion "
+        "%.1f, thrusters %.1f, pumps %.1f, hotel %.1f, skirt pump %.1f kWh",
+        b->flat_time(), MissionPhaseName(phase_).data(), trip_, rescued_, settings_.crew,
+        d.total() / 3.6e6, d.propulsion / 3.6e6, d.thrusters / 3.6e6, d.pumps / 3.6e6,
+        d.hotel / 3.6e6, d.external / 3.6e6);
     return;
   }
   const VehicleState& state = r.dsrv_state();
@@ -501,6 +517,12 @@ MissionSummary MissionRunner::Summary() const {
   s.shaft_energy = runner_->shaft_energy();
   s.peak_contact_impulse = runner_->Summary().peak_contact_impulse;
   s.imbalance_at_start = imbalance_at_start_;
+  if (const Battery* b = runner_->battery()) {
+    s.has_battery = true;
+    s.battery_capacity = b->capacity();
+    s.battery_energy = b->drawn().total();
+    s.state_of_charge = b->state_of_charge();
+  }
   for (int i = 0; i < trip_ && i < int(trips_.size()); ++i) s.trips.push_back(trips_[size_t(i)]);
   s.events = events_;
   return s;
@@ -524,15 +546,20 @@ void WriteMissionSummary(const MissionSummary& s, std::ostream& out) {
                 "shaft energy %.1f MJ (%.2f kWh); peak contact impulse %.0f N s\n",
                 s.shaft_energy * 1e-6, s.shaft_energy / 3.6e6, s.peak_contact_impulse);
   out << line;
-  out << "trip  rescued  start [s]  end [s]  time [s]  shaft energy [kWh]  peak impulse [N s]  "
-         "ballast [kg]  (W-B)/B pickup  (W-B)/B offload\n";
+  if (s.has_battery) {
+    std::snprintf(line, sizeof line, "battery: %.1f of %.1f kWh drawn, %.0f %% charge left\n",
+                  s.battery_energy / 3.6e6, s.battery_capacity / 3.6e6, 100 * s.state_of_charge);
+    out << line;
+  }
+  out << "trip  rescued  start [s]  end [s]  time [s]  battery [kWh]  charge left  shaft [kWh]  "
+         "peak impulse [N s]  ballast [kg]  (W-B)/B pickup  (W-B)/B offload\n";
   for (const MissionTrip& t : s.trips) {
     std::snprintf(line, sizeof line,
-                  "%4d  %7d  %9.1f  %7.1f  %8.1f  %18.3f  %18.0f  %12.0f  %+14.5f  "
-                  "%+15.5f\n",
-                  t.number, t.rescued, t.start, t.end, t.end - t.start, t.shaft_energy / 3.6e6,
-                  t.peak_contact_impulse, t.ballast_passed, t.imbalance_after_pickup,
-                  t.imbalance_after_offload);
+                  "%4d  %7d  %9.1f  %7.1f  %8.1f  %13.2f  %10.0f%%  %11.2f  %18.0f  %12.0f  "
+                  "%+14.5f  %+15.5f\n",
+                  t.number, t.rescued, t.start, t.end, t.end - t.start, t.battery_energy / 3.6e6,
+                  100 * t.state_of_charge, t.shaft_energy / 3.6e6, t.peak_contact_impulse,
+                  t.ballast_passed, t.imbalance_after_pickup, t.imbalance_after_offload);
     out << line;
   }
   for (const MissionTrip& t : s.trips) {

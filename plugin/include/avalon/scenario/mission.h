@@ -73,6 +73,11 @@ struct MissionTrip {
   /// Shaft energy of the thrusters and the propulsor over the trip [J]
   /// (ScenarioRunner::shaft_energy; not the battery's, which also feeds pumps and hotel load).
   double shaft_energy = 0;
+  /// Electric energy the battery gave over the trip [J] (avalon/power/battery.h: motors, pumps,
+  /// the skirt's pump and the hotel load), and the state of charge at the trip's end; 0 and 0
+  /// without a [battery].
+  double battery_energy = 0;
+  double state_of_charge = 0;
   double peak_contact_impulse = 0;  ///< any DSRV contact, any substep of the trip [N·s]
   /// (W − B)/B of the DSRV after the transfer at the disabled submarine and after the offload,
   /// W its weight and B the buoyancy of its displaced volume (the skirt's air excluded: it is
@@ -94,9 +99,13 @@ struct MissionSummary {
   int crew = 0;         ///< to bring out
   int rescued = 0;      ///< on the mother
   int trips_planned = 0;
-  double time = 0;                  ///< simulated [s]
-  double start_seal_time = 0;       ///< the DSRV sealed on the mother at the start [s]
-  double shaft_energy = 0;          ///< whole mission [J]
+  double time = 0;             ///< simulated [s]
+  double start_seal_time = 0;  ///< the DSRV sealed on the mother at the start [s]
+  double shaft_energy = 0;     ///< whole mission [J]
+  bool has_battery = false;
+  double battery_capacity = 0;      ///< [J]
+  double battery_energy = 0;        ///< drawn over the whole mission [J]
+  double state_of_charge = 0;       ///< at the end
   double peak_contact_impulse = 0;  ///< whole mission [N·s]
   double imbalance_at_start = 0;    ///< (W − B)/B before the first release
   std::vector<MissionTrip> trips;
@@ -178,6 +187,7 @@ class MissionRunner {
   double start_seal_time_ = -1;
   double imbalance_at_start_ = 0;
   double trip_energy_start_ = 0;
+  double trip_battery_start_ = 0;
   double peak_impulse_ = 0;
   std::array<char, 240> failure_{};
   std::vector<MissionTrip> trips_;
