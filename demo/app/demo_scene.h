@@ -38,6 +38,9 @@ class DemoScene {
   /// ellipsoid for DSRVs and submarines, a grey box for anything else), all markers of a kind in
   /// one instanced draw. Returns how many are drawn: all of them.
   int PlaceRemote(const std::vector<RemoteEntity>& entities, const Eigen::Matrix3d& R_WN);
+  /// Shows a second submarine (the rescue mission's mother) at its mesh-frame pose in W, with
+  /// the first model of the remote pool.
+  void PlaceMother(const Eigen::Isometry3d& X_W_mother);
   /// Hides every vehicle (before anything has been received).
   void HideVehicles();
 

@@ -14,6 +14,7 @@
 #include "avalon/geometry/mesh_hull.h"
 #include "internal/config_reader.h"
 #include "internal/vehicle_file_internal.h"
+#include "power/battery_table.h"
 
 namespace avalon {
 namespace {
@@ -27,6 +28,7 @@ Vehicle ParseDocument(const ConfigDocument& doc, std::string_view configuration)
   const ConfigTable root(doc.root(), doc, "");
   internal::ReadActuators(root, configuration, &vehicle);
   vehicle.geometry = internal::ReadVehicleGeometry(root, vehicle.model);
+  internal::ReadBattery(root, &vehicle);
   return vehicle;
 }
 

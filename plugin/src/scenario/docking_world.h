@@ -70,6 +70,9 @@ struct DockingWorld {
   std::optional<double> SeabedDepthBelow(const Vector3& p_ned, const NedFrame& ned) const;
   /// Adds the submarine's body at X_WS (static when resting, kinematic when moving).
   void AddSubmarine(const Scenario& sc, const Matrix3& R_WS, const Vector3& p_W);
+  /// Adds the mission's mother submarine as a kinematic body at X_WS, on the submarine's mesh
+  /// shape (the meshes only).
+  void AddMother(const Matrix3& R_WS, const Vector3& p_W);
   /// Builds the DSRV's shape and adds its body for the vehicle's model, at the scenario's start
   /// pose and velocity. Returns the body.
   btRigidBody* AddDsrv(const Scenario& sc, const VehicleModel& model, const NedFrame& ned);
@@ -96,7 +99,8 @@ struct DockingWorld {
   OwnedShape seabed_mesh_shape;                      ///< the seabed mesh's heightfield or BVH
   std::unique_ptr<btDefaultMotionState> dsrv_motion;
   std::unique_ptr<btRigidBody> dsrv_body;
-  std::unique_ptr<btRigidBody> sub_body;
+  std::unique_ptr<btRigidBody> sub_body;     ///< the target submarine: mating, clearance
+  std::unique_ptr<btRigidBody> mother_body;  ///< the other one, when there are two
   std::unique_ptr<btRigidBody> seabed_body;
   double sc_seabed_depth = 0;  ///< the scenario's seabed depth [m]
 

@@ -19,6 +19,7 @@
 #include "avalon/docking/mating.h"
 #include "avalon/docking/submarine_model.h"
 #include "avalon/frames.h"
+#include "avalon/scenario/mission_settings.h"
 #include "avalon/types.h"
 #include "avalon/water.h"
 
@@ -88,6 +89,9 @@ struct DsrvSpec {
   std::optional<double> ballast_volume;
   int ballast_volume_line = 0;
   double friction = 0.6;
+  /// `battery_capacity_kWh`: replaces the vehicle file's [battery] capacity [J] (a deliberately
+  /// small battery); 0 keeps the file's.
+  double battery_capacity = 0;
 };
 
 /// A mating command of the timeline (`action = "dewater"`, `"transfer"` or `"flood"`): the
@@ -178,6 +182,11 @@ struct Scenario {
   SeabedMeshSpec seabed_mesh;
   WaterSettings water;
   SubmarineSpec submarine;
+  /// A second submarine (`[mother]`, the fields of [submarine]): the rescue mission's mother
+  /// submarine, moving, on the same mesh as the submarine. Only with `mission`.
+  std::optional<SubmarineSpec> mother;
+  /// The rescue mission (`[mission]`), run by MissionRunner (avalon/scenario/mission.h).
+  std::optional<MissionSettings> mission;
   DsrvSpec dsrv;
   MatingSettings mating;
   AutopilotSettings autopilot;
