@@ -1,7 +1,7 @@
 # avalon-demo: the docking demo (headless video by default, a window when there is a display).
 find_package(CLI11 REQUIRED)
 # The session and scene glue, shared by the program and its tests.
-add_library(avalon_demo_app STATIC demo_scene.cc demo_session.cc)
+add_library(avalon_demo_app STATIC demo_scene.cc demo_session.cc scripted_flight.cc)
 target_include_directories(avalon_demo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(avalon_demo_app PUBLIC avalon::docking avalon::dis avalon_render)
 avalon_set_warnings(avalon_demo_app)

@@ -4,7 +4,9 @@
 // renders it offscreen (OSMesa) and writes an MP4 (or PNG frames), the telemetry CSV and the
 // summary. With a display it opens a window and the operator flies the DSRV (Table 4 controls).
 // --dis-send publishes the DSRV and the submarine as DIS Entity State PDUs; --dis-view is an
-// instructor station that draws the remote entities it hears.
+// instructor station that draws the remote entities it hears. The window records every operator
+// input to OUTPUT_DIR/flight_recording.txt; --replay FILE flies a recording again, headless or in
+// the window, to the same telemetry bit for bit (avalon/scenario/flight_recording.h).
 //
 // Exit status: 0 when the scenario's pass/fail criteria hold (or a --dis-view run ended), 1 when
 // the scenario fails, 2 for bad input or an output that cannot be written.
@@ -28,6 +30,7 @@
 #include "avalon/dis/listener.h"
 #include "avalon/dis/publisher.h"
 #include "avalon/error.h"
+#include "avalon/scenario/flight_recording.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/scenario/scenario.h"
 #include "demo_scene.h"
@@ -89,6 +92,7 @@ struct Options {
   int exercise = 1;
   bool quiet = false;
   bool plots = false;
+  std::string replay;  // a flight recording to fly again
 };
 
 double WallSeconds() {
@@ -257,11 +261,13 @@ void FillPanelFromRemote(const avalon::DisListener& listener, double now,
 }
 
 // The scenario headless: simulate, render at the video frame rate, write the outputs.
-int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out_dir) {
+int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out_dir,
+                const avalon::FlightRecording* replay) {
   if (o.duration > 0) scenario.duration = o.duration;
   const double duration = scenario.duration;
   const double seabed_depth = scenario.seabed_depth;
   avalon::DemoSession session(std::move(scenario));
+  if (replay != nullptr) session.StartReplay(*replay);
   avalon::OutputFile telemetry(out_dir / "telemetry.csv");
   session.runner().SetTelemetry(&telemetry.stream());
   std::unique_ptr<DisSender> dis;
@@ -444,7 +450,8 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
 }
 
 // The window: real time (scaled), operator controls, live instruments.
-int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_dir) {
+int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_dir,
+              const avalon::FlightRecording* replay) {
   if (o.duration > 0) scenario.duration = o.duration;
   const double seabed_depth = scenario.seabed_depth;
   Eigen::Isometry3d X_W_submarine = ScenarioSubmarinePose(scenario);
@@ -454,6 +461,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
     listener = std::make_unique<avalon::DisListener>(ListenerSettings(o));
   } else {
     session = std::make_unique<avalon::DemoSession>(std::move(scenario));
+    if (replay != nullptr) session->StartReplay(*replay);
     X_W_submarine = session->SubmarineMeshPose();
   }
   std::optional<avalon::OutputFile> telemetry;
@@ -541,6 +549,14 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
   if (dis && session) dis->Deactivate(session->runner().time());
   if (!session) return 0;
   telemetry->Commit();
+  // The flight recorder: every operator input with its substep (not when replaying one).
+  if (!session->replaying()) {
+    avalon::OutputFile recording(out_dir / "flight_recording.txt");
+    avalon::WriteFlightRecording(session->Recording(o.scenario), recording.stream());
+    recording.Commit();
+    std::cerr << "avalon-demo: flight recording " << (out_dir / "flight_recording.txt").string()
+              << " (replay it with --replay)\n";
+  }
   if (!summary) {
     summary = session->runner().Summary();
     WriteOutputs(*summary, out_dir / "summary.txt", o.quiet);
@@ -658,11 +674,24 @@ int main(int argc, char** argv) {
   app.add_option("--exercise", o.exercise, "DIS exercise ID")
       ->check(CLI::Range(1, 255))
       ->capture_default_str();
+  auto* replay_option = app.add_option(
+      "--replay", o.replay,
+      "fly a flight recording again (a window's OUTPUT_DIR/flight_recording.txt): its scenario, "
+      "its operator inputs at their substeps, to the substep where it ended; the telemetry is "
+      "the recorded flight's, bit for bit");
+  replay_option->check(CLI::ExistingFile);
+  replay_option->excludes("--scenario")->excludes("--duration")->excludes(dis_view);
   dis_view->excludes("--dis-send");
   CLI11_PARSE(app, argc, argv);
 
   try {
+    std::optional<avalon::FlightRecording> replay;
+    if (!o.replay.empty()) {
+      replay = avalon::ReadFlightRecording(o.replay);
+      o.scenario = replay->scenario.string();
+    }
     avalon::Scenario scenario = avalon::LoadScenario(o.scenario);
+    if (replay) avalon::PrepareReplay(*replay, o.replay, &scenario);
     const fs::path out_dir = o.output_dir;
     std::error_code ec;
     fs::create_directories(out_dir, ec);
@@ -672,9 +701,10 @@ int main(int argc, char** argv) {
       return 2;
     }
     const bool window = o.window || (!o.headless && avalon::Window::DisplayAvailable());
-    if (window) return RunWindow(o, std::move(scenario), out_dir);
+    const avalon::FlightRecording* flight = replay ? &*replay : nullptr;
+    if (window) return RunWindow(o, std::move(scenario), out_dir, flight);
     if (o.dis_view) return RunDisViewHeadless(o, scenario, out_dir);
-    return RunHeadless(o, std::move(scenario), out_dir);
+    return RunHeadless(o, std::move(scenario), out_dir, flight);
   } catch (const avalon::ConfigError& e) {
     std::cerr << "avalon-demo: " << e.what() << "\n";
     return 2;

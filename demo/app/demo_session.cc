@@ -9,7 +9,6 @@
 #include "avalon/actuators/ballast.h"
 #include "avalon/actuators/propulsor.h"
 #include "avalon/actuators/thruster.h"
-#include "avalon/actuators/trim.h"
 #include "avalon/vehicle.h"
 #include "avalon/water.h"
 
@@ -17,18 +16,7 @@ namespace avalon {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kAtmosphere = 101325.0;  // [Pa]
-// One key press: a tenth of the propulsor's range, 2° of rudder or plane, a tenth of the pump.
-constexpr double kRpmStepFraction = 0.1;
-constexpr double kAngleStep = 2.0 * kDegToRad;
-constexpr double kRateStep = 0.1;
-
-// The DSRV vehicle file's hover thrusters, in InstrumentPanel order.
-constexpr std::array<const char*, 4> kThrusterNames{
-    "fwd_transverse_thruster", "aft_transverse_thruster", "fwd_vertical_thruster",
-    "aft_vertical_thruster"};
-
 }  // namespace
 
 Eigen::Isometry3d MeshPoseFromSname(const Matrix3& R_WS, const Vector3& p_WoO_W) {
@@ -39,14 +27,9 @@ Eigen::Isometry3d MeshPoseFromSname(const Matrix3& R_WS, const Vector3& p_WoO_W)
 }
 
 DemoSession::DemoSession(Scenario scenario) : runner_(std::move(scenario)) {
-  preset_current_ = runner_.water().settings().current;
-  const bool has_current =
-      preset_current_.velocity_ned.norm() > 1e-6 || !preset_current_.profile.empty();
-  if (!has_current)
-    preset_current_.velocity_ned = Vector3(0.0, -0.257, 0.0);  // 0.5 kn, to the west
   AttachedVehicle& dsrv = runner_.dsrv();
-  for (std::size_t i = 0; i < kThrusterNames.size(); ++i) {
-    thrusters_[i] = dsrv.Find<Thruster>(kThrusterNames[i]);
+  for (std::size_t i = 0; i < kOperatorThrusterNames.size(); ++i) {
+    thrusters_[i] = dsrv.Find<Thruster>(kOperatorThrusterNames[i]);
   }
   const std::string& propulsion = dsrv.roles().propulsion;
   if (auto* propulsor = dsrv.Find<VectoredPropulsor>(propulsion)) {
@@ -55,151 +38,30 @@ DemoSession::DemoSession(Scenario scenario) : runner_(std::move(scenario)) {
     propulsion_ = dsrv.Find<Thruster>(propulsion);
   }
   ballast_ = dsrv.Find<BallastTank>("ballast");
-  trim_ = dsrv.Find<TrimSystem>("trim");
-  if (trim_ != nullptr) operator_.trim_hold = trim_->forward_fraction();
-}
-
-void DemoSession::PushOperatorControls() {
-  OperatorControls controls;
-  controls.engaged = !operator_.autopilot;
-  if (controls.engaged) {
-    for (std::size_t i = 0; i < thrusters_.size(); ++i) {
-      if (thrusters_[i] != nullptr)
-        controls.shafts.push_back({kThrusterNames[i], true, double(operator_.thrusters[i])});
-    }
-    if (propulsion_ != nullptr)
-      controls.shafts.push_back(
-          {runner_.dsrv().roles().propulsion, false, operator_.propulsor_rpm});
-    if (trim_ != nullptr)
-      controls.trims.push_back({std::string(trim_->name()), operator_.trim_hold});
-  }
-  runner_.SetOperatorControls(controls);
-}
-
-void DemoSession::SetAutopilot(bool on) {
-  if (on == operator_.autopilot) return;
-  operator_.autopilot = on;
-  AttachedVehicle& dsrv = runner_.dsrv();
-  if (on) {
-    // The autopilot's thrust allocation assumes the propulsor straight aft.
-    operator_.rudder = operator_.stern_plane = 0;
-    dsrv.SetRudder(0);
-    dsrv.SetSternPlane(0);
-  } else {
-    // Take over from where the autopilot left things.
-    for (std::size_t i = 0; i < thrusters_.size(); ++i) operator_.thrusters[i] = 0;
-    operator_.propulsor_rpm = propulsion_ != nullptr ? propulsion_->rpm_command() : 0.0;
-    if (trim_ != nullptr) operator_.trim_hold = trim_->forward_fraction();
-  }
-  PushOperatorControls();
-}
-
-void DemoSession::ToggleThruster(int index, int direction) {
-  int& state = operator_.thrusters[std::size_t(index)];
-  state = state == direction ? 0 : direction;
 }
 
 std::string DemoSession::ApplyVehicleCommand(OperatorCommand command) {
-  using C = OperatorCommand;
-  AttachedVehicle& dsrv = runner_.dsrv();
-  switch (command) {
-    case C::kAutopilotToggle:
-      SetAutopilot(!operator_.autopilot);
-      return {};
-    case C::kCurrentToggle: {
-      // Zehner's menu "Toggle Current": start or stop a preset current.
-      const bool flowing = runner_.water().CurrentNed(runner_.dsrv_state().depth).norm() > 1e-6;
-      runner_.SetCurrent(flowing ? CurrentSettings{} : preset_current_);
-      return {};
-    }
-    case C::kSubmarineCourseLeft:
-    case C::kSubmarineCourseRight:
-    case C::kSubmarineAhead:
-    case C::kSubmarineStop:
-      return "submarine orders need a moving submarine; this scenario's is set by its timeline";
-    default:
-      break;
-  }
-  SetAutopilot(false);
-  const double max_rpm = propulsion_ != nullptr ? propulsion_->settings().max_rpm : 0.0;
-  switch (command) {
-    case C::kPropulsorRpmUp:
-      operator_.propulsor_rpm =
-          std::min(max_rpm, operator_.propulsor_rpm + kRpmStepFraction * max_rpm);
-      break;
-    case C::kPropulsorRpmDown:
-      operator_.propulsor_rpm =
-          std::max(-max_rpm, operator_.propulsor_rpm - kRpmStepFraction * max_rpm);
-      break;
-    case C::kPropulsorStop:
-      operator_.propulsor_rpm = 0;
-      break;
-    case C::kRudderLeft:
-    case C::kRudderRight: {
-      const double step = command == C::kRudderLeft ? kAngleStep : -kAngleStep;
-      const double limit = dsrv.rudder_limit();
-      operator_.rudder = std::clamp(operator_.rudder + step, -limit, limit);
-      dsrv.SetRudder(operator_.rudder);
-      break;
-    }
-    case C::kSternPlaneDive:
-    case C::kSternPlaneRise: {
-      const double step = command == C::kSternPlaneDive ? kAngleStep : -kAngleStep;
-      const double limit = dsrv.stern_plane_limit();
-      operator_.stern_plane = std::clamp(operator_.stern_plane + step, -limit, limit);
-      dsrv.SetSternPlane(operator_.stern_plane);
-      break;
-    }
-    // Transverse thrusters push along +y (starboard): left is −1. Vertical ones push up: +1.
-    case C::kForwardTransverseLeft:
-      ToggleThruster(0, -1);
-      break;
-    case C::kForwardTransverseRight:
-      ToggleThruster(0, +1);
-      break;
-    case C::kAftTransverseLeft:
-      ToggleThruster(1, -1);
-      break;
-    case C::kAftTransverseRight:
-      ToggleThruster(1, +1);
-      break;
-    case C::kForwardVerticalUp:
-      ToggleThruster(2, +1);
-      break;
-    case C::kForwardVerticalDown:
-      ToggleThruster(2, -1);
-      break;
-    case C::kAftVerticalUp:
-      ToggleThruster(3, +1);
-      break;
-    case C::kAftVerticalDown:
-      ToggleThruster(3, -1);
-      break;
-    case C::kBallastPumpToggle:
-      operator_.pump_running = !operator_.pump_running;
-      if (operator_.pump_running) operator_.sea_valve_open = false;
-      break;
-    case C::kSeaValveToggle:
-      operator_.sea_valve_open = !operator_.sea_valve_open;
-      if (operator_.sea_valve_open) operator_.pump_running = false;
-      break;
-    case C::kBallastRateUp:
-      operator_.ballast_rate = std::min(1.0, operator_.ballast_rate + kRateStep);
-      break;
-    case C::kBallastRateDown:
-      operator_.ballast_rate = std::max(kRateStep, operator_.ballast_rate - kRateStep);
-      break;
-    default:
-      return std::string("not a vehicle command: ") + OperatorCommandName(command);
-  }
-  PushOperatorControls();
-  if (ballast_ != nullptr) {
-    ballast_->SetPumpSpeed(operator_.pump_running ? operator_.ballast_rate : 0.0);
-    ballast_->SetValveOpening(operator_.sea_valve_open ? operator_.ballast_rate : 0.0);
-  } else if (command == C::kBallastPumpToggle || command == C::kSeaValveToggle) {
-    return "this vehicle has no ballast tank named 'ballast'";
-  }
-  return {};
+  if (replaying_) return "replaying a flight recording: the controls are the recording's";
+  if (!IsVehicleCommand(command))
+    return std::string("not a vehicle command: ") + OperatorCommandName(command);
+  // Recorded whether it acts or not: the replay meets the same state and answers the same.
+  recorded_.push_back({runner_.step_count(), command});
+  return std::string(runner_.ApplyOperatorCommand(command));
+}
+
+FlightRecording DemoSession::Recording(const std::filesystem::path& scenario_file) const {
+  FlightRecording r;
+  r.scenario = std::filesystem::absolute(scenario_file);
+  r.scenario_fingerprint = ScenarioFingerprint(scenario_file);
+  r.substeps_per_second = runner_.scenario().substeps_per_second;
+  r.inputs = recorded_;
+  r.end_substep = runner_.step_count();
+  return r;
+}
+
+void DemoSession::StartReplay(const FlightRecording& recording) {
+  runner_.SetReplay(recording.inputs);
+  replaying_ = true;
 }
 
 void DemoSession::FillPanel(InstrumentPanel* panel) const {
@@ -219,8 +81,8 @@ void DemoSession::FillPanel(InstrumentPanel* panel) const {
     panel->rudder_deg = propulsor->azimuth() * kRadToDeg;
     panel->stern_plane_deg = propulsor->elevation() * kRadToDeg;
   } else {
-    panel->rudder_deg = operator_.rudder * kRadToDeg;
-    panel->stern_plane_deg = operator_.stern_plane * kRadToDeg;
+    panel->rudder_deg = runner_.operator_settings().rudder * kRadToDeg;
+    panel->stern_plane_deg = runner_.operator_settings().stern_plane * kRadToDeg;
   }
   for (std::size_t i = 0; i < thrusters_.size(); ++i) {
     const Thruster* t = thrusters_[i];
@@ -232,7 +94,8 @@ void DemoSession::FillPanel(InstrumentPanel* panel) const {
     panel->ballast_pump_running = ballast_->pump_speed() > 0;
     panel->sea_valve_open = ballast_->valve_opening() > 0;
   }
-  panel->ballast_rate = operator_.ballast_rate;
+  const OperatorSettings& hand = runner_.operator_settings();
+  panel->ballast_rate = hand.ballast_rate;
   const MatingMonitor& mating = runner_.mating();
   panel->mating_state = std::string(MatingPhaseName(mating.phase()));
   // Absolute pressure in the skirt: one atmosphere plus the sea's gauge pressure at the seat,
@@ -242,7 +105,7 @@ void DemoSession::FillPanel(InstrumentPanel* panel) const {
   panel->skirt_pressure = kAtmosphere + water.density() * water.gravity_magnitude() * seat_depth -
                           mating.seal().pressure_difference;
   panel->sim_time = runner_.time();
-  panel->autopilot = operator_.autopilot;
+  panel->autopilot = hand.autopilot;
   panel->current_on = water.CurrentNed(s.depth).norm() > 1e-6;
   panel->depth_history.Push(float(s.depth));
   panel->pitch_history.Push(float(panel->pitch_deg));

@@ -2,17 +2,21 @@
 // operator's commands (demo/render/controls.h) to the DSRV's actuators, fills the instrument panel
 // and gives the renderer the vehicles' poses in the mesh convention.
 //
-// Manual control: with the autopilot off, the operator's hover-thruster toggles, propulsor rpm and
-// held trim go to the runner as its OperatorControls, which it applies in every substep after its
-// own controls and before the hydrodynamics reads them; rudder, stern plane, ballast pump and sea
-// valve are set directly, since the runner does not drive them.
+// Operator input: every vehicle command goes to the runner's OperatorConsole through
+// ScenarioRunner::ApplyOperatorCommand (avalon/scenario/operator_console.h says what each does),
+// and the session records it with its substep for the flight recorder
+// (avalon/scenario/flight_recording.h): Recording() is the flight so far, to write on exit.
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
+#include "avalon/scenario/flight_recording.h"
+#include "avalon/scenario/operator_console.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/scenario/scenario.h"
 #include "avalon/vehicle_state.h"
@@ -23,22 +27,6 @@ namespace avalon {
 
 class BallastTank;
 class Thruster;
-class TrimSystem;
-
-/// What the operator has set by hand (used while the autopilot is off).
-struct OperatorSettings {
-  bool autopilot = true;     ///< the scenario's docking autopilot drives the thrusters
-  double propulsor_rpm = 0;  ///< [rev/min], negative astern
-  double rudder = 0;         ///< [rad], SNAME sign: positive turns to port
-  double stern_plane = 0;    ///< [rad], positive pitches the bow down
-  /// Hover thruster toggles −1, 0, +1 along each thruster's axis, in InstrumentPanel order:
-  /// forward transverse, aft transverse (axis to starboard), forward vertical, aft vertical (up).
-  std::array<int, 4> thrusters{};
-  bool pump_running = false;
-  bool sea_valve_open = false;
-  double ballast_rate = 0.5;  ///< pump speed or valve opening, fraction of full, [0.1, 1]
-  double trim_hold = 0.5;     ///< trim forward fraction held while manual, [0, 1]
-};
 
 class DemoSession {
  public:
@@ -49,18 +37,24 @@ class DemoSession {
 
   ScenarioRunner& runner() { return runner_; }
   const ScenarioRunner& runner() const { return runner_; }
-  const OperatorSettings& operator_settings() const { return operator_; }
+  const OperatorSettings& operator_settings() const { return runner_.operator_settings(); }
 
   /// Steps the simulation up to `time` [s] (clamped to the scenario's duration).
   void AdvanceTo(double time) { runner_.Advance(time); }
   bool finished() const { return runner_.finished(); }
 
-  /// Applies a command meant for the vehicles (ApplyUiCommand returned false for it). A vehicle
-  /// command switches the autopilot off first, as taking the controls does. Returns a short
-  /// message when the command cannot act in this scenario (empty when it did act).
+  /// Applies a command meant for the vehicles (ApplyUiCommand returned false for it) and records
+  /// it. A DSRV command switches the autopilot off first, as taking the controls does. Returns a
+  /// short message when the command cannot act in this scenario (empty when it did act). While a
+  /// replay runs (StartReplay), the controls are the recording's: nothing is applied.
   std::string ApplyVehicleCommand(OperatorCommand command);
-  /// Engages or disengages the docking autopilot. Engaging centres the rudder and stern plane.
-  void SetAutopilot(bool on);
+
+  /// The flight so far: every vehicle command with the substep it reached the runner at, and
+  /// `end` at the present substep. scenario_file is the file the scenario came from.
+  FlightRecording Recording(const std::filesystem::path& scenario_file) const;
+  /// Replays a recording through the runner (its inputs at their substeps).
+  void StartReplay(const FlightRecording& recording);
+  bool replaying() const { return replaying_; }
 
   /// Fills the instrument panel from the live state (everything but the display-side fields:
   /// time scale, real-time factor, pause and view). Pushes one sample onto each strip chart.
@@ -73,19 +67,12 @@ class DemoSession {
   VehicleState SubmarineState() const;
 
  private:
-  /// Hands the operator's settings to the runner (engaged while the autopilot is off).
-  void PushOperatorControls();
-  void ToggleThruster(int index, int direction);
-
   ScenarioRunner runner_;
-  OperatorSettings operator_;
-  /// What "Toggle Current" starts: the scenario's own current, or 0.5 kn from the east if it has
-  /// none.
-  CurrentSettings preset_current_;
+  std::vector<RecordedInput> recorded_;
+  bool replaying_ = false;
   std::array<Thruster*, 4> thrusters_{};  // InstrumentPanel order; null if the vehicle lacks one
   Thruster* propulsion_ = nullptr;
   BallastTank* ballast_ = nullptr;
-  TrimSystem* trim_ = nullptr;
 };
 
 /// R from the SNAME body frame S (x forward, y starboard, z down) to the mesh frame (x forward,

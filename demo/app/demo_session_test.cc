@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -13,9 +14,12 @@
 #include "avalon/actuators/ballast.h"
 #include "avalon/actuators/propulsor.h"
 #include "avalon/actuators/thruster.h"
+#include "avalon/error.h"
+#include "avalon/scenario/flight_recording.h"
 #include "avalon/scenario/scenario.h"
 #include "avalon/vehicle.h"
 #include "demo_scene.h"
+#include "scripted_flight.h"
 
 namespace avalon {
 namespace {
@@ -25,6 +29,8 @@ using C = OperatorCommand;
 Scenario AlignedApproach() {
   return LoadScenario(std::string(AVALON_ASSETS_DIR) + "/scenarios/aligned_approach.toml");
 }
+
+const std::string kMovingTarget = std::string(AVALON_ASSETS_DIR) + "/scenarios/moving_target.toml";
 
 const Thruster& ThrusterNamed(DemoSession& session, const char* name) {
   return session.runner().dsrv().Get<Thruster>(name);
@@ -179,10 +185,105 @@ TEST(DemoSession, ToggleCurrentStartsAndStopsAPresetCurrent) {
   EXPECT_LT(water.CurrentNed(100).norm(), 1e-9);
 }
 
-TEST(DemoSession, CommandsWithoutAnActuatorHereSaySo) {
+TEST(DemoSession, SubmarineOrdersOnABoatRestingOnTheBedSayWhyNot) {
   DemoSession session(AlignedApproach());
-  EXPECT_NE(session.ApplyVehicleCommand(C::kSubmarineAhead), "");
+  for (C order :
+       {C::kSubmarineAhead, C::kSubmarineStop, C::kSubmarineCourseLeft, C::kSubmarineCourseRight}) {
+    const std::string note = session.ApplyVehicleCommand(order);
+    EXPECT_NE(note.find("rests on the seabed"), std::string::npos) << note;
+  }
   EXPECT_TRUE(session.operator_settings().autopilot) << "a refused command leaves the autopilot";
+}
+
+TEST(DemoSession, SubmarineOrdersSteerTheMovingSubmarineAlongTheThesisResponse) {
+  // §VII.A.2 through the window's input path: right arrow (ordered course 10° to starboard) and
+  // "Q" (4 knots), then 60 s. The thesis model with T_a = 30 s (moving_target.toml), from
+  // u₀ = 0.3 m/s on a steady course: u(t) = u_c + (u₀ − u_c) e^(−t/T_a) (Eq 21) and, through the
+  // course law of submarine_model.h, ψ(t) = ψ_c − e₀ (1 + t/2T_a) e^(−t/2T_a).
+  DemoSession session(LoadScenario(kMovingTarget));
+  const double T = session.runner().scenario().submarine.model.time_constant;
+  ASSERT_DOUBLE_EQ(T, 30.0);
+  const double t0 = 2.0;
+  session.AdvanceTo(t0);
+  const double u0 = session.runner().submarine().motion().speed;
+  const double psi0 = session.runner().submarine().motion().attitude.yaw;
+  EXPECT_EQ(session.ApplyVehicleCommand(C::kSubmarineCourseRight), "");
+  EXPECT_EQ(session.ApplyVehicleCommand(C::kSubmarineAhead), "");
+  EXPECT_TRUE(session.operator_settings().autopilot) << "a submarine order is not a DSRV command";
+  const double e0 = 10 * M_PI / 180, u_c = 4 * 1852.0 / 3600;
+  for (double t : {10.0, 30.0, 60.0}) {
+    session.AdvanceTo(t0 + t);
+    const SubmarineMotion& m = session.runner().submarine().motion();
+    const double decay = std::exp(-t / (2 * T));
+    // Heun at 240 Hz: errors below 1e-8 (submarine_model_test.cc); the runner adds nothing.
+    EXPECT_NEAR(m.speed, u_c + (u0 - u_c) * std::exp(-t / T), 1e-7) << t;
+    EXPECT_NEAR(m.attitude.yaw, psi0 + e0 - e0 * (1 + t / (2 * T)) * decay, 1e-7) << t;
+  }
+  // A second right arrow steps the ordered course on by 10°; "A" orders all stop.
+  EXPECT_EQ(session.ApplyVehicleCommand(C::kSubmarineCourseRight), "");
+  EXPECT_NEAR(session.runner().submarine().ordered_course(), psi0 + 2 * e0, 1e-12);
+  EXPECT_EQ(session.ApplyVehicleCommand(C::kSubmarineStop), "");
+  EXPECT_DOUBLE_EQ(session.runner().submarine().commanded_speed(), 0.0);
+}
+
+// The flight recorder: a scripted manual flight through the window's input path, recorded,
+// written, read back and replayed through a fresh runner, gives the same telemetry byte for byte.
+std::string ReplayTelemetry(const FlightRecording& recording) {
+  Scenario scenario = LoadScenario(recording.scenario);
+  PrepareReplay(recording, "test recording", &scenario);
+  ScenarioRunner runner(std::move(scenario));
+  std::ostringstream csv;
+  runner.SetTelemetry(&csv);
+  runner.SetReplay(recording.inputs);
+  runner.Run();
+  return csv.str();
+}
+
+TEST(FlightRecorder, RecordedManualFlightReplaysToIdenticalTelemetry) {
+  const double end = 16.0;
+  Scenario scenario = LoadScenario(kMovingTarget);
+  DemoSession session(std::move(scenario));
+  std::ostringstream flown;
+  session.runner().SetTelemetry(&flown);
+  FlyScript(&session, MovingTargetHandFlight(), end);
+  const FlightRecording recorded = session.Recording(kMovingTarget);
+  ASSERT_EQ(recorded.inputs.size(), MovingTargetHandFlight().size());
+  EXPECT_EQ(recorded.end_substep, 16 * 240);
+  // The flight did fly by hand: the DSRV is manual and the submarine turned under its orders.
+  EXPECT_FALSE(session.operator_settings().autopilot);
+  EXPECT_GT(std::abs(session.runner().submarine().motion().attitude.yaw), 1e-4);
+
+  std::ostringstream text;
+  WriteFlightRecording(recorded, text);
+  const FlightRecording read = ParseFlightRecording(text.str(), "recording.txt");
+  ASSERT_EQ(read.inputs.size(), recorded.inputs.size());
+  const std::string replayed = ReplayTelemetry(read);
+  EXPECT_GT(flown.str().size(), 10000u);
+  EXPECT_TRUE(replayed == flown.str()) << "the replay's telemetry differs from the flight's";
+
+  // The check can fail: the same inputs one substep late give other telemetry.
+  FlightRecording late = read;
+  for (RecordedInput& input : late.inputs) ++input.substep;
+  EXPECT_FALSE(ReplayTelemetry(late) == flown.str());
+}
+
+TEST(FlightRecorder, ReplayRefusesAChangedScenarioAndTheControlsDuringIt) {
+  DemoSession session(LoadScenario(kMovingTarget));
+  session.ApplyVehicleCommand(C::kPropulsorRpmUp);
+  session.AdvanceTo(0.5);
+  FlightRecording recording = session.Recording(kMovingTarget);
+  recording.scenario_fingerprint ^= 1;
+  Scenario scenario = LoadScenario(kMovingTarget);
+  try {
+    PrepareReplay(recording, "flight.txt", &scenario);
+    ADD_FAILURE() << "a changed scenario was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "scenario_fnv1a64");
+    EXPECT_NE(std::string(e.what()).find("has changed"), std::string::npos) << e.what();
+  }
+  DemoSession replay(LoadScenario(kMovingTarget));
+  replay.StartReplay(session.Recording(kMovingTarget));
+  EXPECT_NE(replay.ApplyVehicleCommand(C::kRudderLeft).find("replaying"), std::string::npos);
 }
 
 TEST(DemoSession, MeshPoseTurnsSnameIntoForwardLeftUp) {

@@ -29,7 +29,7 @@ avalon_set_warnings(avalon_render)
 # Headers are included as "render/<name>.h".
 target_include_directories(avalon_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(avalon_render
-  PUBLIC avalon::avalon Eigen3::Eigen PkgConfig::IMGUI
+  PUBLIC avalon::docking Eigen3::Eigen PkgConfig::IMGUI
   PRIVATE avalon_demo_output assimp::assimp PkgConfig::OSMESA PkgConfig::GLFW3 PkgConfig::STB)
 
 # Renders the docking scene from assets/meshes/ in every view, to PNGs, for a visual check.

@@ -87,48 +87,6 @@ const std::vector<ControlBinding> kBindings = {
      "Skirt camera (landing CCTV) inset on / off"},
 };
 
-constexpr const char* kCommandNames[kOperatorCommandCount] = {
-    "propulsor_rpm_up",
-    "propulsor_rpm_down",
-    "propulsor_stop",
-    "rudder_left",
-    "rudder_right",
-    "stern_plane_dive",
-    "stern_plane_rise",
-    "forward_transverse_left",
-    "forward_transverse_right",
-    "aft_transverse_left",
-    "aft_transverse_right",
-    "forward_vertical_up",
-    "forward_vertical_down",
-    "aft_vertical_up",
-    "aft_vertical_down",
-    "ballast_pump_toggle",
-    "sea_valve_toggle",
-    "ballast_rate_up",
-    "ballast_rate_down",
-    "current_toggle",
-    "grid_toggle",
-    "quit",
-    "submarine_course_left",
-    "submarine_course_right",
-    "submarine_ahead",
-    "submarine_stop",
-    "view_next",
-    "view_top",
-    "view_side",
-    "view_dsrv",
-    "view_chase",
-    "view_orbit",
-    "pause_toggle",
-    "time_scale_up",
-    "time_scale_down",
-    "autopilot_toggle",
-    "help_toggle",
-    "instruments_toggle",
-    "skirt_camera_toggle",
-};
-
 // Commands that step a setting, so holding the key keeps stepping it.
 bool Repeats(OperatorCommand command) {
   switch (command) {
@@ -149,11 +107,6 @@ bool Repeats(OperatorCommand command) {
 }
 
 }  // namespace
-
-const char* OperatorCommandName(OperatorCommand command) {
-  const int i = static_cast<int>(command);
-  return i >= 0 && i < kOperatorCommandCount ? kCommandNames[i] : "unknown";
-}
 
 const std::vector<ControlBinding>& ControlBindings() { return kBindings; }
 

@@ -1,64 +1,17 @@
 // Operator controls: the thesis's Table 4 (Zehner 1993, "User interface commands") and the demo's
 // own commands, mapped to the keyboard and to a gamepad (GLFW's standard gamepad layout). Input
-// becomes abstract OperatorCommands; the simulation maps commands to actuators.
+// becomes abstract OperatorCommands (avalon/scenario/operator_command.h); the runner maps the
+// vehicle commands to actuators.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
+#include "avalon/scenario/operator_command.h"
 #include "render/camera.h"
 
 namespace avalon {
-
-/// What the operator asked for. Thruster commands toggle: the first press runs the thruster in
-/// that direction, a second press stops it, the opposite direction reverses it.
-enum class OperatorCommand {
-  kPropulsorRpmUp,          ///< Table 4: SpaceBall forward, increase propulsor RPM
-  kPropulsorRpmDown,        ///< Table 4: SpaceBall back, decrease propulsor RPM
-  kPropulsorStop,           ///< Table 4: "S" key, stop propulsor
-  kRudderLeft,              ///< Table 4: SpaceBall rotate left, rudder for a turn to the left
-  kRudderRight,             ///< Table 4: SpaceBall rotate right, rudder for a turn to the right
-  kSternPlaneDive,          ///< §VII.A.1: SpaceBall z rotation, propulsor pitched nose down
-  kSternPlaneRise,          ///< §VII.A.1: SpaceBall z rotation, propulsor pitched nose up
-  kForwardTransverseLeft,   ///< Table 4: button 1, forward transverse thruster pushes left
-  kForwardTransverseRight,  ///< Table 4: button 4, forward transverse thruster pushes right
-  kAftTransverseLeft,       ///< Table 4: button 5, aft transverse thruster pushes left
-  kAftTransverseRight,      ///< Table 4: button 8, aft transverse thruster pushes right
-  kForwardVerticalUp,       ///< Table 4: button 3, forward vertical thruster pushes up
-  kForwardVerticalDown,     ///< Table 4: button 7, forward vertical thruster pushes down
-  kAftVerticalUp,           ///< Table 4: button 2, aft vertical thruster pushes up
-  kAftVerticalDown,         ///< Table 4: button 6, aft vertical thruster pushes down
-  kBallastPumpToggle,       ///< Table 4: "P" key, start/stop ballast pump
-  kSeaValveToggle,          ///< Table 4: "F" key, open/shut sea valve
-  kBallastRateUp,           ///< Table 4: up arrow, increase pump rate or flood rate
-  kBallastRateDown,         ///< Table 4: down arrow, decrease pump rate or flood rate
-  kCurrentToggle,           ///< Table 4: menu "Toggle Current", start/stop the preset current
-  kGridToggle,              ///< Table 4: menu "Reference Grid", show/hide the reference grid
-  kQuit,                    ///< Table 4: "Esc" key, stop the simulation
-  kSubmarineCourseLeft,     ///< §VII.A.2: left arrow, submarine ordered course -10°
-  kSubmarineCourseRight,    ///< §VII.A.2: right arrow, submarine ordered course +10°
-  kSubmarineAhead,          ///< §VII.A.2: "Q" key, submarine speed 4 knots
-  kSubmarineStop,           ///< §VII.A.2: "A" key, submarine all stop
-  kViewNext,                ///< cycle top → side → DSRV → chase → orbit
-  kViewTop,                 ///< the thesis's top view
-  kViewSide,                ///< the thesis's side view
-  kViewDsrv,                ///< the thesis's DSRV view
-  kViewChase,               ///< chase camera
-  kViewOrbit,               ///< free orbit camera
-  kPauseToggle,             ///< pause / resume the simulation
-  kTimeScaleUp,             ///< run faster (doubles the time scale)
-  kTimeScaleDown,           ///< run slower (halves the time scale)
-  kAutopilotToggle,         ///< docking autopilot on / off
-  kHelpToggle,              ///< show / hide the controls help overlay
-  kInstrumentsToggle,       ///< show / hide the instrument panel
-  kSkirtCameraToggle,       ///< the skirt camera inset during the landing on / off
-};
-inline constexpr int kOperatorCommandCount =
-    static_cast<int>(OperatorCommand::kSkirtCameraToggle) + 1;
-
-/// Short identifier of a command ("propulsor_rpm_up"), for logs and scripted input.
-const char* OperatorCommandName(OperatorCommand command);
 
 /// GLFW's standard gamepad layout (GLFW_GAMEPAD_BUTTON_*, GLFW_GAMEPAD_AXIS_*).
 inline constexpr int kGamepadButtonCount = 15;

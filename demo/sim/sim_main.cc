@@ -2,6 +2,7 @@
 //
 //   avalon-sim assets/scenarios/aligned_approach.toml --telemetry out.csv --summary out.txt
 //   avalon-sim assets/scenarios/aligned_approach.toml --plots plots/   # PNG plots of the run
+//   avalon-sim --replay avalon-output/flight_recording.txt -t replay.csv  # a recorded flight
 //
 // Exit status: 0 when every pass/fail criterion of the scenario holds, 1 when the scenario
 // fails, 2 for bad input (a malformed scenario or vehicle file) or an output it could not write
@@ -16,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "avalon/error.h"
+#include "avalon/scenario/flight_recording.h"
 #include "avalon/scenario/runner.h"
 #include "avalon/scenario/scenario.h"
 #include "output/safe_output.h"
@@ -34,13 +36,22 @@ int main(int argc, char** argv) {
   double duration = 0;
   bool quiet = false;
   std::string collision;
-  app.add_option("scenario", scenario_path, "scenario file (.toml)")->required();
+  std::string replay_path;
+  auto* scenario_option = app.add_option("scenario", scenario_path, "scenario file (.toml)");
+  auto* replay_option = app.add_option(
+      "--replay", replay_path,
+      "fly a flight recording (avalon-demo's OUTPUT_DIR/flight_recording.txt; "
+      "docs/flight-recorder.md) again: its scenario, its operator inputs at their substeps, to "
+      "the substep where it ended; the telemetry is the recorded flight's, bit for bit");
+  replay_option->check(CLI::ExistingFile);
+  scenario_option->excludes(replay_option);
   app.add_option("-t,--telemetry", telemetry_path,
                  "write telemetry CSV here (one row per telemetry_interval of the scenario)");
   app.add_option("-s,--summary", summary_path, "also write the summary to this file");
   app.add_option("-d,--duration", duration,
                  "simulate this long [s] instead of the scenario's duration")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->excludes(replay_option);
   app.add_option("--plots", plots_dir,
                  "write PNG plots of the run here (motion, actuators, mating; the mating phases "
                  "shaded; python3-matplotlib); the telemetry goes to DIR/telemetry.csv unless "
@@ -48,11 +59,22 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "do not print the summary");
   app.add_option("-c,--collision", collision,
                  "collide as the meshes or as primitives, overriding the scenario's `collision`")
-      ->check(CLI::IsMember({"meshes", "primitives"}));
+      ->check(CLI::IsMember({"meshes", "primitives"}))
+      ->excludes(replay_option);
   CLI11_PARSE(app, argc, argv);
+  if (scenario_path.empty() && replay_path.empty()) {
+    std::cerr << "avalon-sim: give a scenario file or --replay FILE\n";
+    return 2;
+  }
 
   try {
+    std::optional<avalon::FlightRecording> replay;
+    if (!replay_path.empty()) {
+      replay = avalon::ReadFlightRecording(replay_path);
+      scenario_path = replay->scenario.string();
+    }
     avalon::Scenario scenario = avalon::LoadScenario(scenario_path);
+    if (replay) avalon::PrepareReplay(*replay, replay_path, &scenario);
     if (duration > 0) scenario.duration = duration;
     if (collision == "primitives") scenario.collision = avalon::CollisionModel::kPrimitives;
     if (collision == "meshes") {
@@ -64,6 +86,7 @@ int main(int argc, char** argv) {
       scenario.collision = avalon::CollisionModel::kMeshes;
     }
     avalon::ScenarioRunner runner(std::move(scenario));
+    if (replay) runner.SetReplay(replay->inputs);
     if (!plots_dir.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(plots_dir, ec);

@@ -206,5 +206,18 @@ TEST(Controls, DisplayCommandsChangeTheUiAndVehicleCommandsDoNot) {
   EXPECT_EQ(ui.grid, before.grid);
 }
 
+TEST(Controls, EveryCommandIsEitherTheDisplaysOrTheVehiclesAndItsNameParsesBack) {
+  // The flight recorder and scenario timelines name commands; the window splits them with
+  // ApplyUiCommand, the runner with IsVehicleCommand: the two must agree on every command.
+  for (int i = 0; i < kOperatorCommandCount; ++i) {
+    const auto c = static_cast<OperatorCommand>(i);
+    UiState ui;
+    EXPECT_NE(ApplyUiCommand(c, &ui), IsVehicleCommand(c)) << OperatorCommandName(c);
+    EXPECT_EQ(ParseOperatorCommand(OperatorCommandName(c)), c) << OperatorCommandName(c);
+  }
+  EXPECT_FALSE(ParseOperatorCommand("unknown").has_value());
+  EXPECT_FALSE(ParseOperatorCommand("").has_value());
+}
+
 }  // namespace
 }  // namespace avalon

@@ -3,6 +3,7 @@
 # world's design choices one by one.
 avalon_add_test(avalon_scenario_tests SOURCES scenario_test.cc LIBS avalon::docking)
 avalon_add_test(avalon_mesh_world_tests SOURCES mesh_world_test.cc LIBS avalon::docking)
+avalon_add_test(avalon_operator_tests SOURCES operator_test.cc LIBS avalon::docking)
 avalon_add_benchmark(avalon_scenario_benchmark ${PROJECT_SOURCE_DIR}/tests/benchmarks/scenario_benchmark.cc)
 avalon_add_benchmark(avalon_mesh_world_benchmark
   ${PROJECT_SOURCE_DIR}/tests/benchmarks/mesh_world_benchmark.cc)

@@ -43,6 +43,29 @@ void SubmarineModel::Command(double speed, double yaw_rate) {
   }
   speed_command_ = std::clamp(speed, -settings_.max_speed, settings_.max_speed);
   yaw_rate_command_ = std::clamp(yaw_rate, -settings_.max_yaw_rate, settings_.max_yaw_rate);
+  course_ordered_ = false;
+}
+
+void SubmarineModel::OrderSpeed(double speed) {
+  if (!std::isfinite(speed)) {
+    throw std::invalid_argument("SubmarineModel::OrderSpeed: speed must be finite");
+  }
+  speed_command_ = std::clamp(speed, -settings_.max_speed, settings_.max_speed);
+}
+
+void SubmarineModel::OrderCourse(double heading) {
+  if (!std::isfinite(heading)) {
+    throw std::invalid_argument("SubmarineModel::OrderCourse: course must be finite");
+  }
+  course_ = WrapAngle(heading);
+  course_ordered_ = true;
+}
+
+double SubmarineModel::YawRateCommand(double yaw) const {
+  if (!course_ordered_) return yaw_rate_command_;
+  // The course law (header): r_c = k (ψ_c − ψ), the error wrapped so the boat turns the short way.
+  const double r_c = course_gain() * WrapAngle(course_ - yaw);
+  return std::clamp(r_c, -settings_.max_yaw_rate, settings_.max_yaw_rate);
 }
 
 Vector3 SubmarineModel::VelocityNed() const { return R_NS() * Vector3(motion_.speed, 0, 0); }
@@ -56,9 +79,10 @@ void SubmarineModel::Step(double dt) {
   const double pitch = motion_.attitude.pitch;
   const double inv_t = 1.0 / settings_.time_constant;
   const double u_c = speed_command_;
-  const double r_c = yaw_rate_command_;
-  // Right-hand side: thesis Eq 6 (velocity to NED), Eq 7 (ψ̇ with p = q = 0), Eq 21, Eq 22.
+  // Right-hand side: thesis Eq 6 (velocity to NED), Eq 7 (ψ̇ with p = q = 0), Eq 21, Eq 22; r_c
+  // depends on ψ while a course is ordered, so each stage evaluates it.
   auto derivative = [&](const State& x) {
+    const double r_c = YawRateCommand(x(3));
     EulerAngles euler{roll, pitch, x(3)};
     const Vector3 p_dot = RotationFromEuler(euler) * Vector3(x(4), 0, 0);
     State f;

@@ -9,6 +9,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "avalon/actuators/ballast.h"
 #include "avalon/actuators/propulsor.h"
 #include "avalon/actuators/thruster.h"
 #include "avalon/actuators/trim.h"
@@ -150,6 +151,8 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
   }
   autopilot_ = std::make_unique<Autopilot>(sc.autopilot, ThrustAllocator(channels));
   trim_ = std::make_unique<TrimController>(std::move(trims), action.state());
+  console_ = std::make_unique<OperatorConsole>(*dsrv_, *water_, *sub_model_,
+                                               sc.submarine.mode == SubmarineMode::kMoving);
 
   // Timeline names must exist on this vehicle.
   for (const TimelineEntry& e : sc.timeline) {
@@ -158,6 +161,13 @@ ScenarioRunner::ScenarioRunner(Scenario scenario)
                      [&](const Channel& c) { return c.name == e.name; })) {
       throw ConfigError(sc.source, e.line, "timeline.name",
                         "the DSRV has no thruster '" + e.name + "'");
+    }
+    const bool ballast_command = e.operator_command == OperatorCommand::kBallastPumpToggle ||
+                                 e.operator_command == OperatorCommand::kSeaValveToggle;
+    if (e.kind == TimelineEntry::Kind::kOperator && ballast_command &&
+        dsrv_->Find<BallastTank>("ballast") == nullptr) {
+      throw ConfigError(sc.source, e.line, "timeline.input",
+                        "the DSRV has no ballast tank named 'ballast'");
     }
     if (e.kind == TimelineEntry::Kind::kTrim && !trim_->Has(e.name)) {
       throw ConfigError(sc.source, e.line, "timeline.name",
@@ -258,6 +268,26 @@ void ScenarioRunner::SetOperatorControls(const OperatorControls& controls) {
   impl_->hand_trims = std::move(trims);
 }
 
+std::string_view ScenarioRunner::ApplyOperatorCommand(OperatorCommand command) {
+  return console_->Apply(command);
+}
+
+void ScenarioRunner::SetReplay(std::vector<RecordedInput> inputs) {
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    if (!IsVehicleCommand(inputs[i].command))
+      throw std::invalid_argument(std::string("replay: not a vehicle command: ") +
+                                  OperatorCommandName(inputs[i].command));
+    if (inputs[i].substep < 0 || (i > 0 && inputs[i].substep < inputs[i - 1].substep))
+      throw std::invalid_argument("replay: substeps must be >= 0 and must not decrease");
+  }
+  replay_ = std::move(inputs);
+  next_replay_ = 0;
+  // Inputs already due (recorded before a substep that has run) are skipped, as they could not
+  // be placed where they were recorded.
+  while (next_replay_ < replay_.size() && replay_[next_replay_].substep < step_count_)
+    ++next_replay_;
+}
+
 void ScenarioRunner::ApplyTimeline() {
   Impl& m = *impl_;
   while (next_event_ < scenario_.timeline.size() &&
@@ -334,6 +364,10 @@ void ScenarioRunner::ApplyTimeline() {
       case TimelineEntry::Kind::kSubmarine:
         sub_model_->Command(e.speed, e.yaw_rate);
         break;
+      case TimelineEntry::Kind::kOperator:
+        // Checked when the scenario was read and the world built: it acts.
+        console_->Apply(e.operator_command);
+        break;
     }
   }
 }
@@ -386,9 +420,13 @@ void ScenarioRunner::UpdateControls() {
 void ScenarioRunner::Step() {
   if (finished()) return;
   Impl& m = *impl_;
+  // A replayed flight's inputs, where the operator's hand had applied them: before this substep.
+  while (next_replay_ < replay_.size() && replay_[next_replay_].substep <= step_count_)
+    console_->Apply(replay_[next_replay_++].command);
   ApplyTimeline();
   MoveSubmarine();
   UpdateControls();
+  console_->ApplyHandControls();
   m.ApplyOperatorControls();
   world_->stepSimulation(btScalar(substep_), 0, btScalar(substep_));
   ++step_count_;

@@ -294,9 +294,26 @@ TimelineEntry ReadEntry(const ConfigTable& t, const SubmarineSpec& sub) {
     if (sub.mode != SubmarineMode::kMoving) t.Fail("command", "the submarine is not \"moving\"");
     e.speed = t.GetDouble("speed");
     e.yaw_rate = Angle(t, "yaw_rate_deg", 0);
+  } else if (command == "operator") {
+    // The operator's hand (avalon/scenario/operator_console.h), so a scenario can fly by hand.
+    e.kind = TimelineEntry::Kind::kOperator;
+    const std::string input = t.GetString("input");
+    const std::optional<OperatorCommand> op = ParseOperatorCommand(input);
+    if (!op) t.Fail("input", "unknown operator command '" + input + "'");
+    if (!IsVehicleCommand(*op)) {
+      t.Fail("input", "'" + input + "' is a display command; the timeline takes vehicle commands");
+    }
+    const bool submarine_order = *op == OperatorCommand::kSubmarineCourseLeft ||
+                                 *op == OperatorCommand::kSubmarineCourseRight ||
+                                 *op == OperatorCommand::kSubmarineAhead ||
+                                 *op == OperatorCommand::kSubmarineStop;
+    if (submarine_order && sub.mode != SubmarineMode::kMoving) {
+      t.Fail("input", "'" + input + "' orders the submarine, which is not \"moving\"");
+    }
+    e.operator_command = *op;
   } else {
-    t.Fail("command",
-           "unknown command '" + command + "' (thruster, trim, mating, current, submarine)");
+    t.Fail("command", "unknown command '" + command +
+                          "' (thruster, trim, mating, current, submarine, operator)");
   }
   t.CheckNoUnknownKeys();
   return e;

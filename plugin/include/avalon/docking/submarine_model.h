@@ -5,6 +5,15 @@
 // kinematics of thesis Eq 6–7 for a boat at constant list φ and trim θ:
 //     ṗ_ned = R_NS(φ, θ, ψ) [u 0 0]ᵀ,     ψ̇ = r cos φ / cos θ.
 // All quantities are SI and marine convention (NED position, Euler angles of the SNAME frame).
+//
+// Ordered course (the thesis's operator orders, §VII.A.2: course 10° to port or starboard, 4 kn,
+// all stop). The thesis gives the autopilot that regulates course only as "a fixed time constant";
+// ours closes the course loop on Eq 22 with the yaw-rate command
+//     r_c = k (ψ_c − ψ),   k = 1 / (4 T_a),
+// wrapped to ±π and clamped to max_yaw_rate. With Eq 22 the heading error e = ψ_c − ψ then obeys
+// T_a ë + ė + k e = 0, whose roots are both −1/(2 T_a): the fastest response without overshoot
+// (critical damping), with T_a the only time constant. From rest (r = 0) an order of e₀ gives
+//     e(t) = e₀ (1 + t / (2 T_a)) e^(−t / (2 T_a)),   r(t) = e₀ t / (4 T_a²) e^(−t / (2 T_a)).
 #pragma once
 
 #include "avalon/frames.h"
@@ -32,11 +41,23 @@ class SubmarineModel {
   /// non-finite initial state.
   SubmarineModel(const SubmarineModelSettings& settings, const SubmarineMotion& initial);
 
-  /// Commanded speed u_c [m/s] and yaw rate r_c [rad/s] (clamped to the settings' limits).
-  /// Throws std::invalid_argument for non-finite values (an API entry check).
+  /// Commanded speed u_c [m/s] and yaw rate r_c [rad/s] (clamped to the settings' limits); ends
+  /// an ordered course. Throws std::invalid_argument for non-finite values (an API entry check).
   void Command(double speed, double yaw_rate);
+  /// Orders speed u_c [m/s] (clamped), keeping the yaw-rate command or ordered course. Throws
+  /// std::invalid_argument for a non-finite value.
+  void OrderSpeed(double speed);
+  /// Orders course ψ_c [rad] (wrapped to (−π, π]): from now on r_c is the course law above.
+  /// Throws std::invalid_argument for a non-finite value.
+  void OrderCourse(double heading);
+  /// The yaw-rate gain k of the course law [1/s]: 1 / (4 T_a).
+  double course_gain() const { return 0.25 / settings_.time_constant; }
+  bool course_ordered() const { return course_ordered_; }
+  /// The ordered course ψ_c [rad]; the present heading when no course is ordered.
+  double ordered_course() const { return course_ordered_ ? course_ : motion_.attitude.yaw; }
   double commanded_speed() const { return speed_command_; }
-  double commanded_yaw_rate() const { return yaw_rate_command_; }
+  /// r_c [rad/s] at the present state (the course law's output while a course is ordered).
+  double commanded_yaw_rate() const { return YawRateCommand(motion_.attitude.yaw); }
 
   /// Advances the model by dt [s] with one Heun step. Never throws or allocates.
   void Step(double dt);
@@ -51,10 +72,14 @@ class SubmarineModel {
   Vector3 AngularVelocityNed() const;
 
  private:
+  double YawRateCommand(double yaw) const;
+
   SubmarineModelSettings settings_;
   SubmarineMotion motion_;
   double speed_command_ = 0;
   double yaw_rate_command_ = 0;
+  bool course_ordered_ = false;
+  double course_ = 0;  // ψ_c [rad] while course_ordered_
 };
 
 }  // namespace avalon

@@ -29,6 +29,8 @@
 #include "avalon/docking/submarine_model.h"
 #include "avalon/docking/trim_controller.h"
 #include "avalon/frames.h"
+#include "avalon/scenario/flight_recording.h"
+#include "avalon/scenario/operator_console.h"
 #include "avalon/scenario/scenario.h"
 #include "avalon/scenario/summary.h"
 #include "avalon/vehicle_state.h"
@@ -85,6 +87,16 @@ class ScenarioRunner {
   /// system of the DSRV, a toggle other than −1, 0, +1, or a non-finite value.
   void SetOperatorControls(const OperatorControls& controls);
 
+  /// The operator's command (the window's keys, operator_console.h), applied now, between
+  /// substeps. Returns "" when it acted, or why it cannot act in this scenario (static text).
+  std::string_view ApplyOperatorCommand(OperatorCommand command);
+  /// The operator's hand settings (autopilot engaged or not, rpm, rudder, toggles, ballast).
+  const OperatorSettings& operator_settings() const { return console_->settings(); }
+  /// Replays recorded operator inputs: each is applied at the start of its substep, exactly where
+  /// ApplyOperatorCommand had applied it (flight_recording.h). Call before the first Step.
+  /// Throws std::invalid_argument for a display command or substeps that decrease.
+  void SetReplay(std::vector<RecordedInput> inputs);
+
   /// One fixed substep. Never throws; allocation-free except for telemetry stream I/O.
   void Step();
   /// Steps until `time` [s] (or the end).
@@ -94,6 +106,8 @@ class ScenarioRunner {
   bool finished() const;
   double time() const { return time_; }
   double substep() const { return substep_; }
+  /// Substeps run so far (the flight recorder's clock).
+  long long step_count() const { return step_count_; }
 
   const Scenario& scenario() const { return scenario_; }
   btDiscreteDynamicsWorld& world() { return *world_; }
@@ -152,6 +166,9 @@ class ScenarioRunner {
   std::unique_ptr<MatingMonitor> mating_;
   std::unique_ptr<Autopilot> autopilot_;
   std::unique_ptr<TrimController> trim_;
+  std::unique_ptr<OperatorConsole> console_;
+  std::vector<RecordedInput> replay_;
+  size_t next_replay_ = 0;
   AutopilotOutputs controls_;
   std::vector<std::string> channel_names_;
   size_t next_event_ = 0;

@@ -19,6 +19,7 @@
 #include "avalon/docking/mating.h"
 #include "avalon/docking/submarine_model.h"
 #include "avalon/frames.h"
+#include "avalon/scenario/operator_command.h"
 #include "avalon/types.h"
 #include "avalon/water.h"
 
@@ -99,6 +100,7 @@ struct TimelineEntry {
     kMating,       ///< `action`: dewater, transfer, flood
     kCurrent,      ///< new uniform current
     kSubmarine,    ///< command the moving submarine: speed, yaw_rate
+    kOperator,     ///< an operator's command, as from the window's keys: `input`
   };
   double time = 0;
   Kind kind = Kind::kGoalOff;
@@ -116,6 +118,8 @@ struct TimelineEntry {
   MatingAction action = MatingAction::kDewater;  ///< for kMating
   Vector3 velocity_ned = Vector3::Zero();        ///< for kCurrent
   double speed = 0, yaw_rate = 0;                ///< for kSubmarine
+  /// kOperator: a vehicle command (`input = "rudder_left"`, OperatorCommandName's names).
+  OperatorCommand operator_command = OperatorCommand::kPropulsorStop;
 };
 
 /// Pass/fail: every stated criterion must hold.
