@@ -34,4 +34,12 @@ if(AVALON_BUILD_TESTS)
     set_tests_properties(Determinism.SimAndHeadlessDemoWriteIdenticalTelemetry.${scenario}
       PROPERTIES TIMEOUT 600)
   endforeach()
+  # The flight recorder: a scripted hand flight replays identically in both front ends.
+  add_test(NAME Determinism.RecordedHandFlightReplaysIdenticallyInSimAndHeadlessDemo
+    COMMAND ${CMAKE_COMMAND} -DFLY=$<TARGET_FILE:avalon-scripted-flight>
+            -DSIM=$<TARGET_FILE:avalon-sim> -DDEMO=$<TARGET_FILE:avalon-demo>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replay
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.cmake)
+  set_tests_properties(Determinism.RecordedHandFlightReplaysIdenticallyInSimAndHeadlessDemo
+    PROPERTIES TIMEOUT 600)
 endif()

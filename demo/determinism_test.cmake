@@ -2,8 +2,8 @@
 #   cmake -DSIM=<avalon-sim> -DDEMO=<avalon-demo> -DSCENARIO=<file> -DOUT=<dir> -P determinism_test.cmake
 # The same scenario through avalon-sim and through the headless demo (no video) must give telemetry
 # that is identical byte for byte: both front ends drive the same ScenarioRunner, the demo in
-# chunks of its frame and DIS intervals, and the result must not depend on that. (A replay of the
-# flight recorder, issue #14, joins this comparison when it exists.)
+# chunks of its frame and DIS intervals, and the result must not depend on that. A recorded hand
+# flight and its replays in both front ends are compared the same way in replay_test.cmake.
 if(NOT SIM OR NOT DEMO OR NOT SCENARIO OR NOT OUT)
   message(FATAL_ERROR "usage: cmake -DSIM=... -DDEMO=... -DSCENARIO=... -DOUT=... -P ${CMAKE_SCRIPT_MODE_FILE}")
 endif()

@@ -21,6 +21,13 @@ if(AVALON_BUILD_TESTS)
   target_compile_definitions(avalon_demo_session_test PRIVATE
     AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   avalon_set_warnings(avalon_demo_session_test)
+
+  # The flight recorder's scripted hand flight, for replay_test.cmake (demo/CMakeLists.txt).
+  add_executable(avalon-scripted-flight scripted_flight_main.cc)
+  target_link_libraries(avalon-scripted-flight PRIVATE avalon_demo_app avalon_demo_output)
+  target_compile_definitions(avalon-scripted-flight PRIVATE
+    AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  avalon_set_warnings(avalon-scripted-flight)
   gtest_discover_tests(avalon_demo_session_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
   # Headless smoke test: a short run at small size with PNG frames, checked by demo_smoke.cmake.
