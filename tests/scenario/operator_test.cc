@@ -130,7 +130,7 @@ void ExpectRecordingError(const std::string& text, int line, const std::string& 
 
 TEST(FlightRecording, WritesAndReadsBackEveryInput) {
   FlightRecording r;
-  r.scenario = "/work/a b/s.toml";
+  r.scenario = "/tmp/a b/s.toml";
   r.scenario_fingerprint = 0xfedcba9876543210ULL;
   r.substeps_per_second = 120;
   r.inputs = {{0, OperatorCommand::kRudderLeft},
