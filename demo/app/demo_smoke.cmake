@@ -4,7 +4,8 @@
 # frames and plots (headless), the telemetry CSV and the summary, which must say that the scenario was the
 # aligned approach, that 3 s were simulated, that the DSRV is still free (it starts well astern of
 # and above the seat) and so the scenario failed (its criterion is SEALED within 140 s), with exit
-# status 1. badinput: a NaN flag and a malformed scenario file are refused with exit status 2.
+# status 1. The window's flight recording replays headless to its telemetry, byte for byte.
+# badinput: a NaN flag and a malformed scenario file are refused with exit status 2.
 if(NOT DEMO OR NOT OUT OR NOT MODE)
   message(FATAL_ERROR "usage: cmake -DDEMO=<avalon-demo> -DOUT=<dir> -DMODE=headless|window|badinput -P ${CMAKE_SCRIPT_MODE_FILE}")
 endif()
@@ -87,6 +88,19 @@ if(MODE STREQUAL "window")
   string(FIND "${err}" "avalon-demo: telemetry" at)
   if(at LESS 0)
     message(FATAL_ERROR "the window run did not report its outputs:\n${err}")
+  endif()
+  # The flight recorder: the window's recording replays headless to the window's telemetry.
+  require_file("${OUT}/flight_recording.txt")
+  execute_process(COMMAND "${DEMO}" --headless --no-video --quiet
+                          --replay "${OUT}/flight_recording.txt" --output-dir "${OUT}/replay"
+                  RESULT_VARIABLE replay_rc ERROR_VARIABLE replay_err TIMEOUT 240)
+  if(NOT replay_rc EQUAL 1)
+    message(FATAL_ERROR "--replay of the window's recording: exit status ${replay_rc}\n${replay_err}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUT}/telemetry.csv"
+                          "${OUT}/replay/telemetry.csv" RESULT_VARIABLE replay_differs)
+  if(replay_differs)
+    message(FATAL_ERROR "the replay of the window's flight recording wrote other telemetry")
   endif()
 endif()
 if(MODE STREQUAL "headless")

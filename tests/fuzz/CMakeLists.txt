@@ -19,5 +19,6 @@ avalon_add_fuzzer(fuzz_vehicle_file fuzz_vehicle_file.cc avalon::avalon)
 avalon_add_fuzzer(fuzz_scenario fuzz_scenario.cc avalon::docking)
 target_compile_definitions(fuzz_scenario PRIVATE
   AVALON_FUZZ_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+avalon_add_fuzzer(fuzz_flight_recording fuzz_flight_recording.cc avalon::docking)
 # The DIS decoder and listener: the target tests/dis has always had (its corpus is tests/dis/corpus).
 avalon_add_fuzzer(fuzz_dis ${PROJECT_SOURCE_DIR}/tests/dis/fuzz_decoder.cc avalon::dis)
