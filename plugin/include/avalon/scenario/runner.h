@@ -8,7 +8,9 @@
 //   avalon::ScenarioSummary summary = runner.Summary();
 //
 // A renderer steps it frame by frame (Advance) and reads every body's pose, the DSRV's
-// VehicleState, the actuators, the mating phase and skirt pressure between frames.
+// VehicleState, the actuators, the mating phase and skirt pressure between frames. The operator's
+// commands reach it through ApplyOperatorCommand (operator_console.h); a flight recording replays
+// them at their substeps (SetReplay, flight_recording.h).
 //
 // Inside (plugin/src/scenario/): docking_world.h builds the Bullet bodies and shapes and reads
 // contacts and clearance; telemetry.h writes the CSV; summary.h checks the criteria and writes the
@@ -49,7 +51,8 @@ struct BodyPose {
   Vector3 p_W = Vector3::Zero();
 };
 
-/// The operator's hand on the DSRV's controls (the demo's manual mode). While `engaged`, every
+/// A front end's direct hand on the DSRV's controls, by actuator name (the window's keys go through
+/// ApplyOperatorCommand and the OperatorConsole instead). While `engaged`, every
 /// substep applies these commands after the runner's own (autopilot and timeline), so they are
 /// what the actuators see in that substep; the autopilot keeps running underneath. Actuators not
 /// named here stay with the runner.
