@@ -1,7 +1,7 @@
 # avalon-demo: the docking demo (headless video by default, a window when there is a display).
 find_package(CLI11 REQUIRED)
 # The session and scene glue, shared by the program and its tests.
-add_library(avalon_demo_app STATIC demo_scene.cc demo_session.cc)
+add_library(avalon_demo_app STATIC demo_scene.cc demo_session.cc scripted_flight.cc)
 target_include_directories(avalon_demo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(avalon_demo_app PUBLIC avalon::docking avalon::dis avalon_render)
 avalon_set_warnings(avalon_demo_app)
@@ -21,6 +21,13 @@ if(AVALON_BUILD_TESTS)
   target_compile_definitions(avalon_demo_session_test PRIVATE
     AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   avalon_set_warnings(avalon_demo_session_test)
+
+  # The flight recorder's scripted hand flight, for replay_test.cmake (demo/CMakeLists.txt).
+  add_executable(avalon-scripted-flight scripted_flight_main.cc)
+  target_link_libraries(avalon-scripted-flight PRIVATE avalon_demo_app avalon_demo_output)
+  target_compile_definitions(avalon-scripted-flight PRIVATE
+    AVALON_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  avalon_set_warnings(avalon-scripted-flight)
   gtest_discover_tests(avalon_demo_session_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
   # Headless smoke test: a short run at small size with PNG frames, checked by demo_smoke.cmake.

@@ -8,7 +8,9 @@
 //   avalon::ScenarioSummary summary = runner.Summary();
 //
 // A renderer steps it frame by frame (Advance) and reads every body's pose, the DSRV's
-// VehicleState, the actuators, the mating phase and skirt pressure between frames.
+// VehicleState, the actuators, the mating phase and skirt pressure between frames. The operator's
+// commands reach it through ApplyOperatorCommand (operator_console.h); a flight recording replays
+// them at their substeps (SetReplay, flight_recording.h).
 //
 // Inside (plugin/src/scenario/): docking_world.h builds the Bullet bodies and shapes and reads
 // contacts and clearance; telemetry.h writes the CSV; summary.h checks the criteria and writes the
@@ -29,6 +31,8 @@
 #include "avalon/docking/submarine_model.h"
 #include "avalon/docking/trim_controller.h"
 #include "avalon/frames.h"
+#include "avalon/scenario/flight_recording.h"
+#include "avalon/scenario/operator_console.h"
 #include "avalon/scenario/scenario.h"
 #include "avalon/scenario/summary.h"
 #include "avalon/vehicle_state.h"
@@ -48,7 +52,8 @@ struct BodyPose {
   Vector3 p_W = Vector3::Zero();
 };
 
-/// The operator's hand on the DSRV's controls (the demo's manual mode). While `engaged`, every
+/// A front end's direct hand on the DSRV's controls, by actuator name (the window's keys go through
+/// ApplyOperatorCommand and the OperatorConsole instead). While `engaged`, every
 /// substep applies these commands after the runner's own (autopilot and timeline), so they are
 /// what the actuators see in that substep; the autopilot keeps running underneath. Actuators not
 /// named here stay with the runner.
@@ -86,6 +91,16 @@ class ScenarioRunner {
   /// system of the DSRV, a toggle other than −1, 0, +1, or a non-finite value.
   void SetOperatorControls(const OperatorControls& controls);
 
+  /// The operator's command (the window's keys, operator_console.h), applied now, between
+  /// substeps. Returns "" when it acted, or why it cannot act in this scenario (static text).
+  std::string_view ApplyOperatorCommand(OperatorCommand command);
+  /// The operator's hand settings (autopilot engaged or not, rpm, rudder, toggles, ballast).
+  const OperatorSettings& operator_settings() const { return console_->settings(); }
+  /// Replays recorded operator inputs: each is applied at the start of its substep, exactly where
+  /// ApplyOperatorCommand had applied it (flight_recording.h). Call before the first Step.
+  /// Throws std::invalid_argument for a display command or substeps that decrease.
+  void SetReplay(std::vector<RecordedInput> inputs);
+
   /// One fixed substep. Never throws; allocation-free except for telemetry stream I/O.
   void Step();
   /// Steps until `time` [s] (or the end).
@@ -95,6 +110,8 @@ class ScenarioRunner {
   bool finished() const;
   double time() const { return time_; }
   double substep() const { return substep_; }
+  /// Substeps run so far (the flight recorder's clock).
+  long long step_count() const { return step_count_; }
 
   const Scenario& scenario() const { return scenario_; }
   btDiscreteDynamicsWorld& world() { return *world_; }
@@ -187,6 +204,9 @@ class ScenarioRunner {
   std::unique_ptr<MatingMonitor> mating_;
   std::unique_ptr<Autopilot> autopilot_;
   std::unique_ptr<TrimController> trim_;
+  std::unique_ptr<OperatorConsole> console_;
+  std::vector<RecordedInput> replay_;
+  size_t next_replay_ = 0;
   AutopilotOutputs controls_;
   std::vector<std::string> channel_names_;
   size_t next_event_ = 0;
