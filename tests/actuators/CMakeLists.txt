@@ -4,6 +4,7 @@ avalon_add_test(avalon_actuators_tests SOURCES
   control_surface_test.cc
   dsrv_derivation_test.cc
   mass_change_test.cc
+  ring_wing_test.cc
   thruster_test.cc
   vehicle_file_test.cc
   vehicle_validation_test.cc

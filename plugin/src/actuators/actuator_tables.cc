@@ -229,6 +229,17 @@ void ReadActuators(const ConfigTable& root, std::string_view requested, Vehicle*
       s.elevation = ReadServo(elevation, s.elevation);
       azimuth.CheckNoUnknownKeys();
       elevation.CheckNoUnknownKeys();
+      // The shroud as a ring wing (propulsor.h): `duct = { diameter, chord, ... }`.
+      if (const std::optional<ConfigTable> duct = t.FindTable("duct")) {
+        DuctSettings& d = s.duct;
+        for (const char* key : {"diameter", "chord"})
+          if (!(duct->GetDouble(key) > 0)) duct->Fail(key, "must be > 0");
+        d.diameter = duct->GetDouble("diameter");
+        d.chord = duct->GetDouble("chord");
+        d.lift_slope = duct->GetPositive("lift_slope", RingWingLiftSlope(d.diameter / d.chord));
+        d.center_of_pressure = duct->GetDouble("center_of_pressure", d.center_of_pressure);
+        duct->CheckNoUnknownKeys();
+      }
       return std::make_unique<VectoredPropulsor>(s);
     });
   for (const ConfigTable& t : TablesOf(a, "fin"))
