@@ -80,6 +80,9 @@ DemoScene::DemoScene(const std::string& mesh_dir, double seabed_depth,
   marker_batches_[1] = scene_.AddInstanceBatch(submarine_marker, hull);
   marker_batches_[2] =
       scene_.AddInstanceBatch(scene_.AddMesh(MakeBox(Eigen::Vector3f(2.0f, 1.0f, 1.0f))), grey);
+  // The rescue mission's mother: the submarine's model again, hidden until placed.
+  mother_ = scene_.AddObject(submarine.mesh, submarine.material);
+  scene_.SetVisible(mother_, false);
   Place(scene_.object(ids_.dsrv).X_WO, X_W_submarine);
 }
 
@@ -96,8 +99,8 @@ void DemoScene::Place(const Eigen::Isometry3d& X_W_dsrv, const Eigen::Isometry3d
 }
 
 void DemoScene::PlaceMother(const Eigen::Isometry3d& X_W_mother) {
-  scene_.SetPose(remote_submarines_.front(), X_W_mother);
-  scene_.SetVisible(remote_submarines_.front(), true);
+  scene_.SetPose(mother_, X_W_mother);
+  scene_.SetVisible(mother_, true);
 }
 
 void DemoScene::HideVehicles() {
@@ -105,6 +108,7 @@ void DemoScene::HideVehicles() {
   scene_.SetVisible(ids_.lamps, false);
   scene_.SetVisible(ids_.submarine, false);
   scene_.SetVisible(ids_.seat_ring, false);
+  scene_.SetVisible(mother_, false);
   for (std::vector<Eigen::Isometry3f>& poses : marker_poses_) poses.clear();
   for (std::size_t batch : marker_batches_) scene_.SetInstances(batch, {});
 }

@@ -39,7 +39,7 @@ class DemoScene {
   /// one instanced draw. Returns how many are drawn: all of them.
   int PlaceRemote(const std::vector<RemoteEntity>& entities, const Eigen::Matrix3d& R_WN);
   /// Shows a second submarine (the rescue mission's mother) at its mesh-frame pose in W, with
-  /// the first model of the remote pool.
+  /// the submarine's model.
   void PlaceMother(const Eigen::Isometry3d& X_W_mother);
   /// Hides every vehicle (before anything has been received).
   void HideVehicles();
@@ -61,6 +61,7 @@ class DemoScene {
   // Instance batches of markers: DSRVs, submarines, others; and their poses this frame.
   std::size_t marker_batches_[3] = {0, 0, 0};
   std::vector<Eigen::Isometry3f> marker_poses_[3];
+  ObjectId mother_{};
   Eigen::Isometry3d dsrv_pose_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d submarine_pose_ = Eigen::Isometry3d::Identity();
 };

@@ -46,10 +46,10 @@ TEST(VehicleFile, DsrvBuildsEitherConfigurationOfTheSameVehicle) {
   EXPECT_EQ(vectored.roles.rudder, "propulsor");
 
   const Vehicle planes = LoadVehicle(kVehicles + "dsrv.toml", "planes");
-  EXPECT_EQ(Names(planes),
-            (std::vector<std::string>{"propeller", "fwd_vertical_thruster", "aft_vertical_thruster",
-                                      "fwd_transverse_thruster", "aft_transverse_thruster",
-                                      "rudder", "stern_plane", "ballast", "trim", "list", "battery"}));
+  EXPECT_EQ(Names(planes), (std::vector<std::string>{
+                               "propeller", "fwd_vertical_thruster", "aft_vertical_thruster",
+                               "fwd_transverse_thruster", "aft_transverse_thruster", "rudder",
+                               "stern_plane", "ballast", "trim", "list", "battery"}));
   EXPECT_NE(dynamic_cast<const ControlSurface*>(planes.effectors[5].get()), nullptr);
   EXPECT_EQ(planes.roles.rudder, "rudder");
   // Same hull either way.
