@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -156,7 +157,14 @@ Vehicle DsrvWithDuct(bool ring_wing) {
     if (at == std::string::npos) throw std::logic_error("dsrv.toml has no duct line");
     body.erase(at, duct.size());
   }
-  return ParseVehicle(body, "dsrv.toml");
+  // Parsed from text, the [geometry] mesh path (relative to the vehicle file) has no directory
+  // to resolve against: make it absolute.
+  const std::string mesh = "\"../meshes/dsrv_hull.off\"";
+  const size_t mesh_at = body.find(mesh);
+  if (mesh_at == std::string::npos) throw std::logic_error("dsrv.toml has no mesh line");
+  body.replace(mesh_at, mesh.size(),
+               "\"" + std::string(AVALON_ASSETS_DIR) + "/meshes/dsrv_hull.off\"");
+  return ParseVehicle(body, kVehicles + "dsrv.toml");
 }
 
 PullOut RunPullOut(bool ring_wing, double azimuth, double dt = 0.01) {

@@ -339,6 +339,12 @@ TEST(BatteryScenario, AVehicleFileWithoutABatteryFliesAsToday) {
   const size_t at = text.find("\n[battery]");
   ASSERT_NE(at, std::string::npos);
   text = text.substr(0, at + 1);
+  // The copy lives elsewhere: its [geometry] mesh, relative to the original, is made absolute.
+  const std::string mesh = "\"../meshes/dsrv_hull.off\"";
+  const size_t mesh_at = text.find(mesh);
+  ASSERT_NE(mesh_at, std::string::npos);
+  text.replace(mesh_at, mesh.size(),
+               "\"" + std::string(AVALON_ASSETS_DIR) + "/meshes/dsrv_hull.off\"");
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("avalon_battery_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
