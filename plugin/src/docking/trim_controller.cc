@@ -70,7 +70,17 @@ void TrimController::Update(double dt, const VehicleState& s, double roll_target
     slewing = slewing || std::abs(trim->target_forward_fraction() - trim->forward_fraction()) >
                              kTrimSettledFraction;
   }
-  if (integrate && !slewing) integral_ += dt / kTrimIntegralTime * Eigen::Vector2d(e_roll, e_pitch);
+  // The integral answers the mean attitude, not the roll oscillation: the error is low-passed
+  // first. The DSRV's free roll (5.7 s period) is barely damped, and an integral of the raw roll
+  // error, a force a quarter period behind the roll, pumps energy into it (third-order loop
+  // s^3 + 2 zeta w s^2 + w^2 s + w^2/T_i, stable only for zeta > 1/(2 w T_i) = 0.008): the list
+  // mercury grew a 0.4 deg roll to 2.9 deg on the rescue mission's transit and hover, past the
+  // landing's capture. Through a filter much slower than the roll, the loop's answer lags the
+  // roll by half a period instead and adds no energy; the filter is fast next to T_i.
+  constexpr double kTrimErrorFilterTime = 20.0;  // [s]
+  filtered_error_ += std::min(1.0, dt / kTrimErrorFilterTime) *
+                     (Eigen::Vector2d(e_roll, e_pitch) - filtered_error_);
+  if (integrate && !slewing) integral_ += dt / kTrimIntegralTime * filtered_error_;
   integral_ = integral_.cwiseMax(-kTrimIntegralLimit).cwiseMin(kTrimIntegralLimit);
   const Eigen::Vector2d want =
       TrimFeedForward(bg, roll_target + integral_.x(), pitch_target + integral_.y());

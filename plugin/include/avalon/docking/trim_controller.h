@@ -60,6 +60,7 @@ class TrimController {
   double bg_ = 0;               // the CG's height below the CB at the start [m]
   double reach_x_ = 0;          // largest CG shift along the hull [m]
   Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d filtered_error_ = Eigen::Vector2d::Zero();  // low-passed (roll, pitch) error
 };
 
 }  // namespace avalon
