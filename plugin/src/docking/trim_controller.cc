@@ -48,14 +48,23 @@ void TrimController::HoldManual() {
 }
 
 void TrimController::Update(double dt, const VehicleState& s, double roll_target,
-                            double pitch_target, bool integrate) {
+                            double pitch_target, bool integrate, const Eigen::Vector2d& held_moment,
+                            double gravity) {
   if (trims_.empty()) return;
   // Move the CG to where the target attitude is the equilibrium (TrimFeedForward), with integral
   // action on the attitude error for what the feed-forward does not know.
   const Vector3 gb = s.center_of_gravity - s.center_of_buoyancy;
   const double bg = std::max(0.0, gb.z());
-  const double e_roll = roll_target - s.attitude().roll;
-  const double e_pitch = pitch_target - s.attitude().pitch;
+  // The attitude without the thrusters' held moment M: the restoring moment −W·BG·Δ would have
+  // to carry it, Δ = −M/(W·BG). Integrating the error of that attitude moves the CG until the
+  // thrusters hold nothing in the mean. Integrating the measured attitude alone, a steady moment
+  // the thrusters carried (the rescue mission's transit wound the integral up) stayed hidden and
+  // came back as a 4 deg tilt when the thrusters let go on the seat.
+  const double stiffness = s.mass * gravity * bg;  // [N·m/rad]
+  const Eigen::Vector2d unheld =
+      stiffness > 0 ? Eigen::Vector2d(held_moment / stiffness) : Eigen::Vector2d::Zero();
+  const double e_roll = roll_target - (s.attitude().roll - unheld.x());
+  const double e_pitch = pitch_target - (s.attitude().pitch - unheld.y());
   // Slow next to the trim's transfer rate and the roll period, so the loop does not hunt.
   constexpr double kTrimIntegralTime = 60.0;  // [s]
   constexpr double kTrimIntegralLimit = 0.1;  // [rad]

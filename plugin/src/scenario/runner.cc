@@ -568,7 +568,9 @@ void ScenarioRunner::UpdateControls() {
     // could not follow, and the DSRV crept round the seat's normal until the seal was lost.
     const bool on_seat =
         mating_->phase() != MatingPhase::kFree && mating_->phase() != MatingPhase::kReleased;
-    trim_->Update(substep_, s, controls_.roll_target, controls_.pitch_target, !on_seat);
+    const Eigen::Vector2d held(controls_.desired.moment.x(), controls_.desired.moment.y());
+    trim_->Update(substep_, s, controls_.roll_target, controls_.pitch_target, !on_seat, held,
+                  water_->gravity_W().norm());
   }
 }
 

@@ -46,9 +46,14 @@ class TrimController {
 
   /// One substep of `dt` [s] with the autopilot on: commands every trim system towards the CG
   /// that holds `roll_target`, `pitch_target` [rad]. With `integrate` false the integral is held
-  /// (on the seat, where the rim and not the trim sets the attitude). Never throws or allocates.
+  /// (on the seat, where the rim and not the trim sets the attitude). `held_moment` is the roll
+  /// and pitch moment [N·m] (about O, S: x roll, y pitch) the thrusters are asked to hold and
+  /// `gravity` [m/s^2] its magnitude: the integral answers the attitude the vehicle would take
+  /// without that moment, so the trim takes a steady load off the thrusters instead of leaving
+  /// them to hide it. Never throws or allocates.
   void Update(double dt, const VehicleState& s, double roll_target, double pitch_target,
-              bool integrate = true);
+              bool integrate = true, const Eigen::Vector2d& held_moment = Eigen::Vector2d::Zero(),
+              double gravity = 9.80665);
   /// With the autopilot off: commands each trim system to its manual forward fraction.
   void HoldManual();
 
