@@ -98,6 +98,13 @@ DockingWorld::DockingWorld(const Scenario& sc) {
   // iterations to find again across 25 points; what they missed rocked the DSRV on the seat at
   // 1.8 mm/s (tests/scenario/mesh_world_test.cc, the 60 s sealed check; 0.35 mm/s in full).
   world->getSolverInfo().m_warmstartingFactor = 1;
+  // Coulomb friction acts anywhere in the contact's tangent plane: two friction directions per
+  // contact, not Bullet's default one (along the sliding velocity, or an arbitrary tangent when
+  // at rest), which leaves the other tangent direction free within each solve. With one, the DSRV
+  // resting on the 10 deg slope (friction 0.48 against tan 10 deg = 0.18) crept down it 6.6 mm
+  // in 60 s at 30 iterations, 16.6 mm at 40, 0.2 mm at 20 (more iterations, more creep); with
+  // two, 0.2 mm at 30 (tests/scenario/mesh_geometry_test.cc, SlopeRest).
+  world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 
   // Seabed: a plane at the scenario's depth, or the seabed mesh with its origin there (ENU axes,
   // the world's: scenario.h).
