@@ -261,13 +261,12 @@ TEST_P(SlopeRest, TheDsrvRestsOnTheTenDegreeSlopeWithoutSlidingOrJitter) {
   EXPECT_TRUE(runner.Summary().passed) << GetParam();
 }
 
-INSTANTIATE_TEST_SUITE_P(Beds, SlopeRest, testing::Values("heightfield"),
-                         [](const auto& info) { return std::string(info.param); });
-// DISABLED on the BVH: in single precision it rests (0.08 mm/s, 3.6 mm in the 60 s), but in
-// double precision the DSRV creeps down the triangle mesh, 35 mm in 60 s at up to 0.58 mm/s,
-// pitched 9.87° (not flat on the rim). The cause (Bullet's contacts on the mesh's internal
-// triangle edges, or the solver) is not found; the heightfield, the default, rests in both.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Beds, SlopeRest, testing::Values("bvh"),
+// Both beds, in both precisions, since the docking worlds solve two friction directions per
+// contact (docking_world.cc). Before, with Bullet's one: on the heightfield 6.6 mm in the 60 s
+// (30 iterations, full warm start); on the BVH in double precision 35 mm (20 iterations, warm
+// start 0.85), so that case was disabled. With two: 0.21 mm and 6.5 um (single), 0.085 mm and
+// 0.14 mm (double).
+INSTANTIATE_TEST_SUITE_P(Beds, SlopeRest, testing::Values("heightfield", "bvh"),
                          [](const auto& info) { return std::string(info.param); });
 
 }  // namespace
