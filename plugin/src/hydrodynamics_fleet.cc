@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <LinearMath/btIDebugDraw.h>
 
@@ -267,6 +271,70 @@ void HydrodynamicsFleet::debugDraw(btIDebugDraw* drawer) {
   }
 }
 
+namespace {
+// The four bodies' pose and velocity from Bullet into the lanes (world frame W: the rotation
+// R_WB, l.R_WB[i + 3 * j] = R_WB(i, j), the origin p_WB, the velocities v_W and ω_W). Every
+// conversion is exact (float to double, or double to double), so the lanes hold the same bits
+// however they are gathered.
+#if !defined(BT_USE_DOUBLE_PRECISION) && defined(__SSE2__)
+// Float Bullet: a btVector3 is four floats (x, y, z, padding) in 16 bytes. Four of them are
+// transposed in SSE registers and converted two at a time, instead of one element at a time.
+inline void Gather3(const btVector3& a, const btVector3& b, const btVector3& c, const btVector3& d,
+                    Pack4* x, Pack4* y, Pack4* z) {
+  const __m128 ra = _mm_loadu_ps(a.m_floats), rb = _mm_loadu_ps(b.m_floats);
+  const __m128 rc = _mm_loadu_ps(c.m_floats), rd = _mm_loadu_ps(d.m_floats);
+  const __m128 xy_ab = _mm_unpacklo_ps(ra, rb);  // xa xb ya yb
+  const __m128 xy_cd = _mm_unpacklo_ps(rc, rd);  // xc xd yc yd
+  const __m128 z_ab = _mm_unpackhi_ps(ra, rb);   // za zb (padding)
+  const __m128 z_cd = _mm_unpackhi_ps(rc, rd);   // zc zd (padding)
+  double* px = reinterpret_cast<double*>(x);
+  double* py = reinterpret_cast<double*>(y);
+  double* pz = reinterpret_cast<double*>(z);
+  _mm_storeu_pd(px, _mm_cvtps_pd(xy_ab));
+  _mm_storeu_pd(px + 2, _mm_cvtps_pd(xy_cd));
+  _mm_storeu_pd(py, _mm_cvtps_pd(_mm_movehl_ps(xy_ab, xy_ab)));
+  _mm_storeu_pd(py + 2, _mm_cvtps_pd(_mm_movehl_ps(xy_cd, xy_cd)));
+  _mm_storeu_pd(pz, _mm_cvtps_pd(z_ab));
+  _mm_storeu_pd(pz + 2, _mm_cvtps_pd(z_cd));
+}
+
+void GatherKinematics(const btRigidBody* const body[kLanes], SubstepLanes<Pack4>* l) {
+  static_assert(kLanes == 4, "Gather3 transposes four bodies");
+  const btTransform& X0 = body[0]->getWorldTransform();
+  const btTransform& X1 = body[1]->getWorldTransform();
+  const btTransform& X2 = body[2]->getWorldTransform();
+  const btTransform& X3 = body[3]->getWorldTransform();
+  for (int i = 0; i < 3; ++i) {  // row i of R_WB
+    Gather3(X0.getBasis()[i], X1.getBasis()[i], X2.getBasis()[i], X3.getBasis()[i], &l->R_WB[i],
+            &l->R_WB[i + 3], &l->R_WB[i + 6]);
+  }
+  Gather3(X0.getOrigin(), X1.getOrigin(), X2.getOrigin(), X3.getOrigin(), &l->p_WB[0], &l->p_WB[1],
+          &l->p_WB[2]);
+  Gather3(body[0]->getLinearVelocity(), body[1]->getLinearVelocity(), body[2]->getLinearVelocity(),
+          body[3]->getLinearVelocity(), &l->v_W[0], &l->v_W[1], &l->v_W[2]);
+  Gather3(body[0]->getAngularVelocity(), body[1]->getAngularVelocity(),
+          body[2]->getAngularVelocity(), body[3]->getAngularVelocity(), &l->w_W[0], &l->w_W[1],
+          &l->w_W[2]);
+}
+#else
+// Double Bullet (or no SSE2): the elements one at a time.
+void GatherKinematics(const btRigidBody* const body[kLanes], SubstepLanes<Pack4>* l) {
+  for (int lane = 0; lane < kLanes; ++lane) {
+    const btTransform& X_WB = body[lane]->getWorldTransform();
+    const btMatrix3x3& R = X_WB.getBasis();
+    const btVector3& v_W = body[lane]->getLinearVelocity();
+    const btVector3& w_W = body[lane]->getAngularVelocity();
+    for (int j = 0; j < 3; ++j) {
+      for (int i = 0; i < 3; ++i) l->R_WB[i + 3 * j][lane] = double(R[i][j]);
+      l->p_WB[j][lane] = double(X_WB.getOrigin()[j]);
+      l->v_W[j][lane] = double(v_W[j]);
+      l->w_W[j][lane] = double(w_W[j]);
+    }
+  }
+}
+#endif
+}  // namespace
+
 void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   using Reading = internal::VelocityShadow::Reading;
   const double dt = double(bullet_dt);
@@ -294,21 +362,15 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     // Bullet holds it (its lanes of the group hold nobody's shadow).
     const int used = count - first < kLanes ? count - first : kLanes;
     internal::Mask4 own = {};
+    const btRigidBody* bodies[kLanes];
+    for (int lane = 0; lane < kLanes; ++lane)
+      bodies[lane] = f.vehicles[size_t(first + (lane < used ? lane : used - 1))].body;
+    GatherKinematics(bodies, &l);
     for (int lane = 0; lane < kLanes; ++lane) {
       const Impl::Vehicle& v = f.vehicles[size_t(first + (lane < used ? lane : used - 1))];
-      const btTransform& X_WB = v.body->getWorldTransform();
-      const btMatrix3x3& R = X_WB.getBasis();
-      for (int j = 0; j < 3; ++j) {
-        for (int i = 0; i < 3; ++i) l.R_WB[i + 3 * j][lane] = double(R[i][j]);
-        l.p_WB[j][lane] = double(X_WB.getOrigin()[j]);
-      }
       // VelocityShadow::Read: Bullet's velocity, and whether it is still what was stored.
       const btVector3& v_W = v.body->getLinearVelocity();
       const btVector3& w_W = v.body->getAngularVelocity();
-      for (int i = 0; i < 3; ++i) {
-        l.v_W[i][lane] = double(v_W[i]);
-        l.w_W[i][lane] = double(w_W[i]);
-      }
       const bool same =
           internal::SameBits(v_W, v.stored_v_W) && internal::SameBits(w_W, v.stored_w_W);
       readings[lane] = !(lane < used && v.shadow_valid) ? Reading::kBullet
