@@ -27,11 +27,11 @@ TEST(DisDockingRun, GhostOfTheDsrvStaysWithinThresholdPlusOneFrame) {
   pub.udp.destination_port = 9;  // discard; the PDUs are handed to the listener directly
   DisPublisher publisher(pub);
   DisEntitySettings entity;
-  // Tighter than the standard's 1 m: the DSRV is slow. 0.3 m, so that the Ghost error of the
-  // approach (0.21 m) tests the bound; at 0.5 m only the sealed DSRV's spurious 0.44 m/s state
-  // velocity (fixed: the seal's force is credited through M, docs/integration.md) took the
-  // error past half of it.
-  entity.player.position_threshold = 0.3;
+  // Tighter than the standard's 1 m: the DSRV is slow. 0.25 m, so that the Ghost error of the
+  // approach (0.15-0.2 m in the two precisions) tests the bound; at 0.5 m only the sealed DSRV's
+  // spurious 0.44 m/s state velocity (fixed: the seal's force is credited through M,
+  // docs/integration.md) took the error past half of it.
+  entity.player.position_threshold = 0.25;
   const int handle = publisher.AddEntity(entity);
   DisListenerSettings ls;
   ls.origin = pub.origin;
