@@ -29,17 +29,6 @@ Eigen::Isometry3d MeshPoseFromSname(const Matrix3& R_WS, const Vector3& p_WoO_W)
 DemoSession::DemoSession(Scenario scenario)
     : runner_(scenario.mission ? MissionStart(std::move(scenario)) : std::move(scenario)) {
   if (runner_.scenario().mission) mission_ = std::make_unique<MissionRunner>(runner_);
-  AttachedVehicle& dsrv = runner_.dsrv();
-  for (std::size_t i = 0; i < kOperatorThrusterNames.size(); ++i) {
-    thrusters_[i] = dsrv.Find<Thruster>(kOperatorThrusterNames[i]);
-  }
-  const std::string& propulsion = dsrv.roles().propulsion;
-  if (auto* propulsor = dsrv.Find<VectoredPropulsor>(propulsion)) {
-    propulsion_ = &propulsor->thruster();
-  } else {
-    propulsion_ = dsrv.Find<Thruster>(propulsion);
-  }
-  ballast_ = dsrv.Find<BallastTank>("ballast");
 }
 
 std::string DemoSession::ApplyVehicleCommand(OperatorCommand command) {
@@ -78,7 +67,9 @@ void DemoSession::FillPanel(InstrumentPanel* panel) const {
   panel->pitch_deg = s.attitude().pitch * kRadToDeg;
   panel->roll_deg = s.attitude().roll * kRadToDeg;
   panel->speed = s.SpeedThroughWater();
-  if (propulsion_ != nullptr) panel->propulsor_rpm = propulsion_->rpm();
+  // The actuators the operator console drives (found once, by the console).
+  const OperatorConsole& console = runner_.operator_console();
+  if (const Thruster* propulsion = console.propulsion()) panel->propulsor_rpm = propulsion->rpm();
   if (auto* propulsor = runner_.dsrv().Find<VectoredPropulsor>(runner_.dsrv().roles().propulsion)) {
     panel->rudder_deg = propulsor->azimuth() * kRadToDeg;
     panel->stern_plane_deg = propulsor->elevation() * kRadToDeg;
@@ -86,15 +77,15 @@ void DemoSession::FillPanel(InstrumentPanel* panel) const {
     panel->rudder_deg = runner_.operator_settings().rudder * kRadToDeg;
     panel->stern_plane_deg = runner_.operator_settings().stern_plane * kRadToDeg;
   }
-  for (std::size_t i = 0; i < thrusters_.size(); ++i) {
-    const Thruster* t = thrusters_[i];
+  for (std::size_t i = 0; i < console.thrusters().size(); ++i) {
+    const Thruster* t = console.thrusters()[i];
     panel->thrusters[i].command =
         t != nullptr ? float(t->rpm_command() / t->settings().max_rpm) : 0;
   }
-  if (ballast_ != nullptr) {
-    panel->ballast_level = ballast_->volume() / ballast_->settings().capacity;
-    panel->ballast_pump_running = ballast_->pump_speed() > 0;
-    panel->sea_valve_open = ballast_->valve_opening() > 0;
+  if (const BallastTank* ballast = console.ballast()) {
+    panel->ballast_level = ballast->volume() / ballast->settings().capacity;
+    panel->ballast_pump_running = ballast->pump_speed() > 0;
+    panel->sea_valve_open = ballast->valve_opening() > 0;
   }
   const OperatorSettings& hand = runner_.operator_settings();
   panel->ballast_rate = hand.ballast_rate;

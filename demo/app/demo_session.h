@@ -79,9 +79,6 @@ class DemoSession {
   std::unique_ptr<MissionRunner> mission_;  // drives runner_ when the scenario is a mission
   std::vector<RecordedInput> recorded_;
   bool replaying_ = false;
-  std::array<Thruster*, 4> thrusters_{};  // InstrumentPanel order; null if the vehicle lacks one
-  Thruster* propulsion_ = nullptr;
-  BallastTank* ballast_ = nullptr;
 };
 
 /// R from the SNAME body frame S (x forward, y starboard, z down) to the mesh frame (x forward,

@@ -69,6 +69,11 @@ class OperatorConsole {
   void ApplyHandControls() const;
 
   const OperatorSettings& settings() const { return settings_; }
+  /// The DSRV's actuators the console drives (null where the vehicle lacks one): the four
+  /// thrusters in InstrumentPanel order, the propulsion shaft, the variable ballast tank.
+  const std::array<Thruster*, 4>& thrusters() const { return thrusters_; }
+  const Thruster* propulsion() const { return propulsion_; }
+  const BallastTank* ballast() const { return ballast_; }
 
  private:
   void ToggleThruster(int index, int direction);

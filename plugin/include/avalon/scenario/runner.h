@@ -96,6 +96,7 @@ class ScenarioRunner {
   std::string_view ApplyOperatorCommand(OperatorCommand command);
   /// The operator's hand settings (autopilot engaged or not, rpm, rudder, toggles, ballast).
   const OperatorSettings& operator_settings() const { return console_->settings(); }
+  const OperatorConsole& operator_console() const { return *console_; }
   /// Replays recorded operator inputs: each is applied at the start of its substep, exactly where
   /// ApplyOperatorCommand had applied it (flight_recording.h). Call before the first Step.
   /// Throws std::invalid_argument for a display command or substeps that decrease.
