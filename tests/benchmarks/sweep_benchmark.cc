@@ -46,7 +46,8 @@ void BM_SweepWorkers(benchmark::State& state) {
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     runs += 20;
   }
-  state.counters["runs_per_min"] = benchmark::Counter(60.0 * runs, benchmark::Counter::kIsRate);
+  // A plain value, not a kIsRate counter: Google Benchmark would print a rate as ".../s".
+  state.counters["runs_per_min"] = seconds > 0 ? 60.0 * runs / seconds : 0.0;
 }
 BENCHMARK(BM_SweepWorkers)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
 
