@@ -197,8 +197,9 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values("aligned_approach.toml", "cross_current.toml", "hard_landing.toml",
                     "hull_collision.toml", "listed_30deg.toml", "listed_30deg_athwartships.toml",
                     "listed_45deg.toml", "listed_55deg.toml", "listed_45deg_trimmed_45deg.toml",
-                    "trimmed_45deg.toml", "misaligned_10deg.toml", "moving_target.toml",
-                    "release_and_depart.toml", "rim_gap_5cm.toml", "tilted_seat.toml"));
+                    "listed_22.5deg_trimmed_33.75deg.toml", "trimmed_45deg.toml",
+                    "misaligned_10deg.toml", "moving_target.toml", "release_and_depart.toml",
+                    "rim_gap_5cm.toml", "tilted_seat.toml"));
 
 TEST(DockingScenario, AlignedApproachSealsWithinItsExpectedTime) {
   const ScenarioSummary r = RunScenario("aligned_approach.toml");
@@ -306,10 +307,12 @@ TEST_P(TiltedSeatScenario, IsMatedAlongTheSubmarinesAxisUsingTrim) {
   EXPECT_GE(r.min_clearance, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(ListAndTrim, TiltedSeatScenario,
-                         testing::Values(TiltedSeat{"listed_30deg.toml", 30, 0},
-                                         TiltedSeat{"listed_45deg.toml", 45, 0},
-                                         TiltedSeat{"trimmed_45deg.toml", 0, -45}));
+INSTANTIATE_TEST_SUITE_P(
+    ListAndTrim, TiltedSeatScenario,
+    testing::Values(TiltedSeat{"listed_30deg.toml", 30, 0}, TiltedSeat{"listed_45deg.toml", 45, 0},
+                    TiltedSeat{"trimmed_45deg.toml", 0, -45},
+                    // List and trim together, within reach: a sweep cell that did not seat.
+                    TiltedSeat{"listed_22.5deg_trimmed_33.75deg.toml", 22.5, -33.75}));
 
 TEST(DockingScenario, ListBeyondTheTrimIsRefusedWithTheReason) {
   // 55 deg of list, past the athwartships trim's 47.2 deg: the guidance says so and never puts

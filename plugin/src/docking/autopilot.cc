@@ -161,9 +161,14 @@ void Autopilot::StationControl(double dt, const AutopilotInputs& in, const Vecto
   // PID with critical damping: a = ωn² e + 2ζωn ė + ωn²/T_i ∫e, scaled by the vehicle's mass
   // (rigid body and added) along each body axis.
   const Vector3 e = reference_ned_ - p_ned;
-  // Integrate once the reference has arrived (or on the slow final descent), so the transit
-  // does not wind the integrator up.
-  if (integrate_always_ || (goal_ned - reference_ned_).norm() < 1e-6) integral_ += e * dt;
+  // Integrate once the reference has arrived and the vehicle has caught up with it (or on the
+  // slow final descent), so neither the transit nor the vehicle's lag behind the stopped reference
+  // winds the integrator up: a 25 m approach ended 0.9 m behind its reference, the lag wound 1.7
+  // m·s into the sway integral, and it carried the rim 9 cm past the seat's axis on the descent.
+  constexpr double kCaughtUpSpeed = 0.02;  // relative to the reference [m/s]
+  if (integrate_always_ ||
+      ((goal_ned - reference_ned_).norm() < 1e-6 && (v_ref - v_ned).norm() < kCaughtUpSpeed))
+    integral_ += e * dt;
   const double limit = settings_.integral_limit * settings_.integral_time;
   integral_ = integral_.cwiseMax(-limit).cwiseMin(limit);
   const Vector3 a_ned =

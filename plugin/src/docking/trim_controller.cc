@@ -86,9 +86,19 @@ void TrimController::Update(double dt, const VehicleState& s, double roll_target
   // mercury grew a 0.4 deg roll to 2.9 deg on the rescue mission's transit and hover, past the
   // landing's capture. Through a filter much slower than the roll, the loop's answer lags the
   // roll by half a period instead and adds no energy; the filter is fast next to T_i.
+  //
+  // The filter, like the integral, starts only once the mercury has arrived. While it travels,
+  // the thrusters hold nearly all the trim moment (up to 110 kN·m for a 33.75 deg trim, an
+  // "unheld" error of 60-90 deg). The filter still held -27 deg of that lag when the transfer
+  // ended, and the integral wound 5 deg the wrong way. The thrusters then held 8 kN·m against it,
+  // and when they let go on the seat the DSRV pitched 3-5 deg onto the rim's edge.
   constexpr double kTrimErrorFilterTime = 20.0;  // [s]
-  filtered_error_ += std::min(1.0, dt / kTrimErrorFilterTime) *
-                     (Eigen::Vector2d(e_roll, e_pitch) - filtered_error_);
+  if (slewing) {
+    filtered_error_.setZero();
+  } else {
+    filtered_error_ += std::min(1.0, dt / kTrimErrorFilterTime) *
+                       (Eigen::Vector2d(e_roll, e_pitch) - filtered_error_);
+  }
   if (integrate && !slewing) integral_ += dt / kTrimIntegralTime * filtered_error_;
   integral_ = integral_.cwiseMax(-kTrimIntegralLimit).cwiseMin(kTrimIntegralLimit);
   const Eigen::Vector2d want =
