@@ -172,20 +172,7 @@ TEST(ScenarioRun, FailsWithTheReasonWhenTheVehicleStateRunsAway) {
 
 class AssetScenario : public testing::TestWithParam<const char*> {};
 
-#ifdef BT_USE_DOUBLE_PRECISION
-// Known defect (docs/docking.md, "Known defects"): in double precision the athwartships landing on
-// the 30 deg listed boat meets the seat while the roll swing the ring-wing duct excites is still
-// alive, tilts 0.88 deg on the rim and never seats. The landing guidance does not yet wait for
-// roll to settle. Skipped, not passed, so that the report shows it.
-constexpr bool kAthwartshipsLandingSeals = false;
-#else
-constexpr bool kAthwartshipsLandingSeals = true;
-#endif
-
 TEST_P(AssetScenario, MeetsItsOwnCriteria) {
-  if (!kAthwartshipsLandingSeals &&
-      std::string_view(GetParam()) == "listed_30deg_athwartships.toml")
-    GTEST_SKIP() << "known defect in double precision: the athwartships landing does not seat";
   const ScenarioSummary r = RunScenario(GetParam());
   std::ostringstream text;
   WriteSummary(r, text);
@@ -339,8 +326,6 @@ TEST(DockingScenario, ListAndTrimTogetherBeyondTheTrimAreRefusedWithTheReason) {
 }
 
 TEST(DockingScenario, ThirtyDegreeListIsMatedUsingTrimAcrossTheSubmarine) {
-  if (!kAthwartshipsLandingSeals)
-    GTEST_SKIP() << "known defect in double precision: the athwartships landing does not seat";
   // Across the boat its list is the DSRV's pitch, within the fore-and-aft trim's reach.
   ScenarioRunner runner(LoadScenario(kScenarios + "listed_30deg_athwartships.toml"));
   runner.Run();
