@@ -172,20 +172,7 @@ TEST(ScenarioRun, FailsWithTheReasonWhenTheVehicleStateRunsAway) {
 
 class AssetScenario : public testing::TestWithParam<const char*> {};
 
-#ifdef BT_USE_DOUBLE_PRECISION
-// Known defect (docs/docking.md, "Known defects"): in double precision the athwartships landing on
-// the 30 deg listed boat meets the seat while the roll swing the ring-wing duct excites is still
-// alive, tilts 0.88 deg on the rim and never seats. The landing guidance does not yet wait for
-// roll to settle. Skipped, not passed, so that the report shows it.
-constexpr bool kAthwartshipsLandingSeals = false;
-#else
-constexpr bool kAthwartshipsLandingSeals = true;
-#endif
-
 TEST_P(AssetScenario, MeetsItsOwnCriteria) {
-  if (!kAthwartshipsLandingSeals &&
-      std::string_view(GetParam()) == "listed_30deg_athwartships.toml")
-    GTEST_SKIP() << "known defect in double precision: the athwartships landing does not seat";
   const ScenarioSummary r = RunScenario(GetParam());
   std::ostringstream text;
   WriteSummary(r, text);
@@ -197,8 +184,9 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values("aligned_approach.toml", "cross_current.toml", "hard_landing.toml",
                     "hull_collision.toml", "listed_30deg.toml", "listed_30deg_athwartships.toml",
                     "listed_45deg.toml", "listed_55deg.toml", "listed_45deg_trimmed_45deg.toml",
-                    "trimmed_45deg.toml", "misaligned_10deg.toml", "moving_target.toml",
-                    "release_and_depart.toml", "rim_gap_5cm.toml", "tilted_seat.toml"));
+                    "listed_22.5deg_trimmed_33.75deg.toml", "trimmed_45deg.toml",
+                    "misaligned_10deg.toml", "moving_target.toml", "release_and_depart.toml",
+                    "rim_gap_5cm.toml", "tilted_seat.toml"));
 
 TEST(DockingScenario, AlignedApproachSealsWithinItsExpectedTime) {
   const ScenarioSummary r = RunScenario("aligned_approach.toml");
@@ -306,10 +294,12 @@ TEST_P(TiltedSeatScenario, IsMatedAlongTheSubmarinesAxisUsingTrim) {
   EXPECT_GE(r.min_clearance, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(ListAndTrim, TiltedSeatScenario,
-                         testing::Values(TiltedSeat{"listed_30deg.toml", 30, 0},
-                                         TiltedSeat{"listed_45deg.toml", 45, 0},
-                                         TiltedSeat{"trimmed_45deg.toml", 0, -45}));
+INSTANTIATE_TEST_SUITE_P(
+    ListAndTrim, TiltedSeatScenario,
+    testing::Values(TiltedSeat{"listed_30deg.toml", 30, 0}, TiltedSeat{"listed_45deg.toml", 45, 0},
+                    TiltedSeat{"trimmed_45deg.toml", 0, -45},
+                    // List and trim together, within reach: a sweep cell that did not seat.
+                    TiltedSeat{"listed_22.5deg_trimmed_33.75deg.toml", 22.5, -33.75}));
 
 TEST(DockingScenario, ListBeyondTheTrimIsRefusedWithTheReason) {
   // 55 deg of list, past the athwartships trim's 47.2 deg: the guidance says so and never puts
@@ -336,8 +326,6 @@ TEST(DockingScenario, ListAndTrimTogetherBeyondTheTrimAreRefusedWithTheReason) {
 }
 
 TEST(DockingScenario, ThirtyDegreeListIsMatedUsingTrimAcrossTheSubmarine) {
-  if (!kAthwartshipsLandingSeals)
-    GTEST_SKIP() << "known defect in double precision: the athwartships landing does not seat";
   // Across the boat its list is the DSRV's pitch, within the fore-and-aft trim's reach.
   ScenarioRunner runner(LoadScenario(kScenarios + "listed_30deg_athwartships.toml"));
   runner.Run();
