@@ -1,8 +1,12 @@
 #include "render/mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <numeric>
+#include <unordered_map>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -215,6 +219,70 @@ MeshData MakeTerrain(float size, int divisions, float relief) {
     }
   }
   return mesh;
+}
+
+SurfaceSides ClosedSurfaceSides(const MeshData& mesh) {
+  if (mesh.indices.empty() || mesh.indices.size() % 3 != 0) return SurfaceSides::kBoth;
+  for (const Eigen::Vector3f& p : mesh.positions) {
+    if (!p.allFinite()) return SurfaceSides::kBoth;
+  }
+  // Weld the vertices that share a position (seams keep separate normals on separate vertices),
+  // to a millionth of the mesh's size: a seam closed by sin(2 pi) is 1e-7 off. Two points that
+  // round to different cells only make the surface look open, which is the safe answer.
+  const float cell = 1e-6f * std::max((mesh.BoundsMax() - mesh.BoundsMin()).maxCoeff(), 1e-6f);
+  std::map<std::array<long long, 3>, std::uint32_t> ids;
+  std::vector<std::uint32_t> welded(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const Eigen::Vector3f q = (mesh.positions[i] / cell).array().round();
+    welded[i] =
+        ids.emplace(std::array<long long, 3>{(long long)q.x(), (long long)q.y(), (long long)q.z()},
+                    std::uint32_t(ids.size()))
+            .first->second;
+  }
+  // Directed edges: in a closed, consistently wound surface each appears once, and so does its
+  // reverse. Degenerate triangles (two corners at one position) enclose nothing and are skipped.
+  std::unordered_map<std::uint64_t, int> edges;
+  std::vector<std::uint32_t> parent(ids.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto root = [&parent](std::uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; };
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+    std::uint32_t v[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t index = mesh.indices[t + std::size_t(k)];
+      if (index >= welded.size()) return SurfaceSides::kBoth;
+      v[k] = welded[index];
+    }
+    if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;
+    for (int k = 0; k < 3; ++k) {
+      if (++edges[key(v[k], v[(k + 1) % 3])] != 1) return SurfaceSides::kBoth;
+      parent[root(v[k])] = root(v[(k + 1) % 3]);
+    }
+  }
+  for (const auto& [edge, count] : edges) {
+    if (edges.count((edge << 32) | (edge >> 32)) == 0) return SurfaceSides::kBoth;
+  }
+  // Six times each part's enclosed volume (divergence theorem), counter-clockwise out positive.
+  std::unordered_map<std::uint32_t, double> volume;
+  double scale = 0;
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+    const Eigen::Vector3d a = mesh.positions[mesh.indices[t]].cast<double>();
+    const Eigen::Vector3d b = mesh.positions[mesh.indices[t + 1]].cast<double>();
+    const Eigen::Vector3d c = mesh.positions[mesh.indices[t + 2]].cast<double>();
+    volume[root(welded[mesh.indices[t]])] += a.dot(b.cross(c));
+    scale = std::max({scale, a.norm(), b.norm(), c.norm()});
+  }
+  int out_ccw = 0, out_cw = 0;
+  for (const auto& [part, v] : volume) {
+    // A part flat to rounding (a sheet drawn twice) has no inside: both sides show.
+    if (std::abs(v) <= 1e-9 * scale * scale * scale) return SurfaceSides::kBoth;
+    (v > 0 ? out_ccw : out_cw) += 1;
+  }
+  if (out_ccw > 0 && out_cw > 0) return SurfaceSides::kBoth;
+  return out_ccw > 0 ? SurfaceSides::kCounterClockwiseOut : SurfaceSides::kClockwiseOut;
 }
 
 }  // namespace avalon

@@ -41,4 +41,18 @@ MeshData MakeRing(float inner_radius, float outer_radius, float height, int segm
 /// gentle deterministic undulation of amplitude relief [m].
 MeshData MakeTerrain(float size, int divisions, float relief);
 
+/// Which side of a mesh's triangles can ever be seen from outside it.
+enum class SurfaceSides {
+  kBoth,                 ///< open or inconsistently wound: both sides must be drawn
+  kCounterClockwiseOut,  ///< closed, counter-clockwise triangles face out: back faces hidden
+  kClockwiseOut,  ///< closed, clockwise triangles face out: front faces (as GL counts) hidden
+};
+
+/// Whether every connected part of mesh is a closed surface (vertices at the same position count
+/// as one; each edge shared by exactly two triangles that run it in opposite directions) and
+/// which winding faces out of every part (by the sign of its enclosed volume). From outside a
+/// closed surface a triangle seen from behind is always hidden by the part's own front, so the
+/// renderer skips those triangles instead of shading them.
+SurfaceSides ClosedSurfaceSides(const MeshData& mesh);
+
 }  // namespace avalon

@@ -184,9 +184,11 @@ void main() {
     vec3 l = normalize(u_light_pos[i] - v_position);
     vec3 radiance = Cone(i, dot(-l, u_light_dir[i])) * v_lamp[i];
     diffuse += radiance * max(dot(n, l), 0.0);
+#ifdef SPECULAR
     // Schlick's rational stand-in for pow(n.h, shininess): no exp/log per pixel.
     float nh = max(dot(n, normalize(l + v)), 0.0);
     specular += radiance * (nh / (u_shininess - u_shininess * nh + nh));
+#endif
   }
   specular *= u_specular;
   vec3 colour = u_albedo * (ambient + diffuse + u_emissive) + specular;
@@ -269,6 +271,7 @@ struct GpuMesh {
   unsigned ebo = 0;
   int index_count = 0;
   BoundingSphere bound;
+  SurfaceSides sides = SurfaceSides::kBoth;  // which faces can be seen: the rest are culled
 };
 
 // An instance batch's vertex array: the mesh's buffers and a buffer of per-copy poses.
@@ -290,6 +293,17 @@ struct LampInWorld {
 // Below this linear radiance (before exposure) a lamp's light on a surface is not worth shading:
 // added to the darkest water the scenes show (about 3e-3), it moves the display by under 1/255.
 constexpr float kNegligibleLampRadiance = 1e-4f;
+
+// A material whose specular reflectance is below this fraction of its largest diffuse albedo is
+// shaded without highlights: at the peak of the lobe the highlight would add under a tenth of
+// the diffuse light the same lamp gives (the sand's 0.02 against 0.5), in a spot a few pixels
+// wide, and the seabed it concerns fills much of most views. It saves a normalisation and a
+// division per lamp per pixel.
+constexpr float kNegligibleSpecular = 0.1f;
+
+bool ShadesHighlights(const Material& m) {
+  return m.specular >= kNegligibleSpecular * m.albedo.maxCoeff() && m.specular > 0;
+}
 
 // Whether lamp `lamp` can add visible light anywhere in the sphere (c, r) [m, world]: inside its
 // cone (the shader's smoothstep is exactly 0 outside the outer angle), and, at the nearest
@@ -408,13 +422,14 @@ class RendererImpl {
   }
 
  private:
-  // The mesh program that shades the lamps in light_mask (bit i: lamp i), for single objects or
-  // for instance batches, compiled on first use.
-  const GlProgram& MeshProgram(unsigned light_mask, bool instanced) {
-    GlProgram& program = mesh_programs_[instanced ? 1 : 0][light_mask];
+  // The mesh program that shades the lamps in light_mask (bit i: lamp i), with or without
+  // highlights, for single objects or for instance batches, compiled on first use.
+  const GlProgram& MeshProgram(unsigned light_mask, bool instanced, bool highlights) {
+    GlProgram& program = mesh_programs_[instanced ? 1 : 0][highlights ? 1 : 0][light_mask];
     if (program.id() == 0) {
       const std::string defines = std::string(instanced ? "#define INSTANCED\n" : "") +
-                                  "#define LIGHT_MASK " + std::to_string(light_mask) + "\n";
+                                  (highlights ? "#define SPECULAR\n" : "") + "#define LIGHT_MASK " +
+                                  std::to_string(light_mask) + "\n";
       program = GlProgram(gl_, WaterShader((defines + kMeshVertex).c_str()).c_str(),
                           WaterShader((defines + kMeshFragment).c_str()).c_str());
     }
@@ -456,9 +471,10 @@ class RendererImpl {
       const int copies = int(instance_data_.size() / 16);
       if (copies == 0) continue;
       const GpuBatch& gpu = BatchArrays(b, batch.mesh);
-      const GlProgram& program = MeshProgram(mask, true);
+      const GlProgram& program = MeshProgram(mask, true, ShadesHighlights(batch.material));
       UseMeshProgram(program, scene, camera, options, view_projection);
       SetMaterialUniforms(program, batch.material);
+      SetFaceCulling(mesh.sides, false);  // the copies' poses are rigid: no mirror images
       gl_.BindVertexArray(gpu.vao);
       gl_.BindBuffer(GL_ARRAY_BUFFER, gpu.instance_vbo);
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(instance_data_.size() * sizeof(float)),
@@ -482,6 +498,18 @@ class RendererImpl {
       }
     }
     return mask;
+  }
+
+  // Culls the faces of a closed surface that can only be seen from inside it, so they are never
+  // rasterised and shaded (without this a hull's far side, drawn before its near side, went
+  // through the whole lamp loop). A mirroring scale turns the winding over.
+  void SetFaceCulling(SurfaceSides sides, bool mirrored) {
+    if (sides == SurfaceSides::kBoth) {
+      gl_.Disable(GL_CULL_FACE);
+      return;
+    }
+    gl_.Enable(GL_CULL_FACE);
+    gl_.CullFace((sides == SurfaceSides::kCounterClockwiseOut) != mirrored ? GL_BACK : GL_FRONT);
   }
 
   void SetMaterialUniforms(const GlProgram& program, const Material& m) {
@@ -576,7 +604,7 @@ class RendererImpl {
       if (!SphereInFrustum(view_projection, centre, radius)) continue;
       const Material& m = object.material;
       const unsigned mask = LampMask(centre, radius, eye, extinction, view_extinction, m);
-      const GlProgram& program = MeshProgram(mask, false);
+      const GlProgram& program = MeshProgram(mask, false, ShadesHighlights(m));
       UseMeshProgram(program, scene, camera, options, view_projection);
       Eigen::Matrix4f normal_matrix = Eigen::Matrix4f::Identity();
       normal_matrix.block<3, 3>(0, 0) =
@@ -584,6 +612,7 @@ class RendererImpl {
       gl_.UniformMatrix4fv(program.Uniform("u_model"), 1, GL_FALSE, model_f.data());
       gl_.UniformMatrix4fv(program.Uniform("u_normal_matrix"), 1, GL_FALSE, normal_matrix.data());
       SetMaterialUniforms(program, m);
+      SetFaceCulling(mesh.sides, object.scale.prod() < 0);
       gl_.BindVertexArray(mesh.vao);
       gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
       ++statistics_.draw_calls;
@@ -592,6 +621,7 @@ class RendererImpl {
     DrawInstanceBatches(scene, camera, options, view_projection, extinction, view_extinction);
 
     // The water behind everything, drawn where nothing else was (depth test at the far plane).
+    gl_.Disable(GL_CULL_FACE);
     SetWaterUniforms(background_program_, scene, camera, options.look);
     const Eigen::Matrix4f inverse = view_projection.inverse();
     gl_.UniformMatrix4fv(background_program_.Uniform("u_inverse_view_projection"), 1, GL_FALSE,
@@ -659,6 +689,7 @@ class RendererImpl {
                               reinterpret_cast<void*>(3 * sizeof(float)));
       gl_.BindVertexArray(0);
       mesh.index_count = int(data.indices.size());
+      mesh.sides = ClosedSurfaceSides(data);
       meshes_.push_back(mesh);
     }
   }
@@ -811,7 +842,7 @@ class RendererImpl {
   GlApi gl_;
   int samples_;
   static constexpr unsigned kLightMasks = 1u << RenderScene::kMaxLights;
-  GlProgram mesh_programs_[2][kLightMasks];       // [instanced][light mask]
+  GlProgram mesh_programs_[2][2][kLightMasks];    // [instanced][highlights][light mask]
   std::vector<const GlProgram*> programs_ready_;  // uniforms set for the current viewport
   std::vector<LampInWorld> lamps_;
   std::vector<GpuBatch> batches_;

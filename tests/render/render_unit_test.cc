@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -186,6 +187,37 @@ TEST(Mesh, BoxHasTwelveOutwardTriangles) {
     EXPECT_GT(n.dot((a + b + c) / 3), 0) << "triangle " << t << " faces inward";
   }
   EXPECT_TRUE(box.BoundsMax().isApprox(Eigen::Vector3f(1, 2, 3)));
+}
+
+TEST(Mesh, ClosedSurfacesAreToldFromOpenOnesWithTheirOutwardWinding) {
+  // Closed, counter-clockwise out, although the box's faces have vertices of their own.
+  EXPECT_EQ(ClosedSurfaceSides(MakeBox({1, 2, 3})), SurfaceSides::kCounterClockwiseOut);
+  EXPECT_EQ(ClosedSurfaceSides(MakeEllipsoid({7.5f, 1.2f, 1.2f}, 40, 16)),
+            SurfaceSides::kCounterClockwiseOut);
+  // Two closed parts that overlap are still closed part by part.
+  MeshData two = MakeBox({1, 1, 1});
+  AppendMesh(&two, MakeEllipsoid({1, 1, 1}), Eigen::Affine3f(Eigen::Translation3f(0.5f, 0, 0)));
+  EXPECT_EQ(ClosedSurfaceSides(two), SurfaceSides::kCounterClockwiseOut);
+  // Turned inside out: clockwise out.
+  MeshData inside_out = MakeBox({1, 2, 3});
+  for (std::size_t t = 0; t < inside_out.indices.size(); t += 3) {
+    std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
+  }
+  EXPECT_EQ(ClosedSurfaceSides(inside_out), SurfaceSides::kClockwiseOut);
+  // One part each way round: neither side may be culled.
+  MeshData mixed = MakeBox({1, 1, 1});
+  AppendMesh(&mixed, inside_out, Eigen::Affine3f(Eigen::Translation3f(5, 0, 0)));
+  EXPECT_EQ(ClosedSurfaceSides(mixed), SurfaceSides::kBoth);
+  // Open: a terrain sheet, and a box with a face missing.
+  EXPECT_EQ(ClosedSurfaceSides(MakeTerrain(10, 4, 0.5f)), SurfaceSides::kBoth);
+  MeshData open_box = MakeBox({1, 1, 1});
+  open_box.indices.resize(open_box.indices.size() - 6);
+  EXPECT_EQ(ClosedSurfaceSides(open_box), SurfaceSides::kBoth);
+  // One triangle flipped: the winding is inconsistent.
+  MeshData flipped = MakeBox({1, 1, 1});
+  std::swap(flipped.indices[1], flipped.indices[2]);
+  EXPECT_EQ(ClosedSurfaceSides(flipped), SurfaceSides::kBoth);
+  EXPECT_EQ(ClosedSurfaceSides(MeshData{}), SurfaceSides::kBoth);
 }
 
 TEST(Mesh, LoadsAnOffFileAndTriangulatesItsQuads) {
