@@ -265,12 +265,18 @@ struct BoundingSphere {
   float radius = 0;
 };
 
+constexpr int kLampCells = 8;
+
 struct GpuMesh {
   unsigned vao = 0;
   unsigned vbo = 0;
   unsigned ebo = 0;
   int index_count = 0;
   BoundingSphere bound;
+  // Boxes around the mesh's surface in the cells of a kLampCells^3 grid over its bounds (mesh
+  // frame [m]): a lamp must reach one of them to be shaded on the mesh. One sphere around a
+  // hull 110 m long holds every lamp near it, whatever way the lamp points.
+  std::vector<Eigen::AlignedBox3f> cells;
   SurfaceSides sides = SurfaceSides::kBoth;  // which faces can be seen: the rest are culled
 };
 
@@ -300,6 +306,53 @@ constexpr float kNegligibleLampRadiance = 1e-4f;
 // wide, and the seabed it concerns fills much of most views. It saves a normalisation and a
 // division per lamp per pixel.
 constexpr float kNegligibleSpecular = 0.1f;
+
+// The boxes, one per cell of a kLampCells^3 grid over box, around the parts of the triangles of
+// data in that cell (by each triangle's bounding box, so a large triangle counts in every cell it
+// may cross): their union covers the whole surface, and each is no larger than its piece of it.
+std::vector<Eigen::AlignedBox3f> TouchedCells(const MeshData& data,
+                                              const Eigen::AlignedBox3f& box) {
+  std::vector<Eigen::AlignedBox3f> grid(kLampCells * kLampCells * kLampCells);
+  if (box.isEmpty()) return {};
+  const Eigen::Vector3f size = box.sizes().cwiseMax(1e-6f) / float(kLampCells);
+  auto cell_of = [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector3f c = ((p - box.min()).cwiseQuotient(size)).array().floor();
+    return c.cwiseMax(0.0f).cwiseMin(float(kLampCells - 1)).cast<int>().eval();
+  };
+  for (std::size_t t = 0; t + 2 < data.indices.size(); t += 3) {
+    Eigen::AlignedBox3f triangle;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint32_t index = data.indices[t + k];
+      if (index < data.positions.size()) triangle.extend(data.positions[index]);
+    }
+    if (triangle.isEmpty()) continue;
+    const Eigen::Vector3i lo = cell_of(triangle.min());
+    const Eigen::Vector3i hi = cell_of(triangle.max());
+    for (int x = lo.x(); x <= hi.x(); ++x) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int z = lo.z(); z <= hi.z(); ++z) {
+          const Eigen::Vector3f corner =
+              box.min() + size.cwiseProduct(Eigen::Vector3f(float(x), float(y), float(z)));
+          // The outer cells reach to the bounds (rounding may put a vertex just past them).
+          Eigen::AlignedBox3f cell(corner, corner + size);
+          if (x == 0) cell.min().x() = box.min().x();
+          if (y == 0) cell.min().y() = box.min().y();
+          if (z == 0) cell.min().z() = box.min().z();
+          if (x == kLampCells - 1) cell.max().x() = box.max().x();
+          if (y == kLampCells - 1) cell.max().y() = box.max().y();
+          if (z == kLampCells - 1) cell.max().z() = box.max().z();
+          grid[std::size_t((x * kLampCells + y) * kLampCells + z)].extend(
+              triangle.intersection(cell));
+        }
+      }
+    }
+  }
+  std::vector<Eigen::AlignedBox3f> cells;
+  for (const Eigen::AlignedBox3f& cell : grid) {
+    if (!cell.isEmpty()) cells.push_back(cell);
+  }
+  return cells;
+}
 
 bool ShadesHighlights(const Material& m) {
   return m.specular >= kNegligibleSpecular * m.albedo.maxCoeff() && m.specular > 0;
@@ -464,8 +517,8 @@ class RendererImpl {
       for (const Eigen::Isometry3f& X : batch.X_WO) {
         const Eigen::Vector3f centre = X * mesh.bound.centre;
         if (!SphereInFrustum(view_projection, centre, mesh.bound.radius)) continue;
-        mask |=
-            LampMask(centre, mesh.bound.radius, eye, extinction, view_extinction, batch.material);
+        mask |= LampMask(mesh, X.matrix(), 1.0f, false, eye, extinction, view_extinction,
+                         batch.material);
         instance_data_.insert(instance_data_.end(), X.matrix().data(), X.matrix().data() + 16);
       }
       const int copies = int(instance_data_.size() / 16);
@@ -486,15 +539,43 @@ class RendererImpl {
     }
   }
 
-  // The lamps (bit i: lamp i) that can light the sphere (centre, radius) [m, world] of material m.
-  unsigned LampMask(const Eigen::Vector3f& centre, float radius, const Eigen::Vector3f& eye,
-                    const Eigen::Vector3f& extinction, const Eigen::Vector3f& view_extinction,
-                    const Material& m) const {
+  // The lamps (bit i: lamp i) that can light mesh, placed by model (scaled by at most scale),
+  // of material m: those that reach its bounding sphere and, if by_cells, one of its cells (an
+  // instance batch of a thousand copies tests the spheres only: the cells would cost more than
+  // they save there).
+  unsigned LampMask(const GpuMesh& mesh, const Eigen::Matrix4f& model, float scale, bool by_cells,
+                    const Eigen::Vector3f& eye, const Eigen::Vector3f& extinction,
+                    const Eigen::Vector3f& view_extinction, const Material& m) const {
+    const float reflectance = m.albedo.maxCoeff() + m.specular + m.emissive;
+    const Eigen::Vector3f centre = (model * mesh.bound.centre.homogeneous()).head<3>();
     unsigned mask = 0;
     for (std::size_t i = 0; i < lamps_.size(); ++i) {
-      if (LampReaches(lamps_[i], centre, radius, eye, extinction, view_extinction,
-                      m.albedo.maxCoeff() + m.specular + m.emissive)) {
+      if (!LampReaches(lamps_[i], centre, mesh.bound.radius * scale, eye, extinction,
+                       view_extinction, reflectance)) {
+        continue;
+      }
+      if (!by_cells || mesh.cells.empty()) {
         mask |= 1u << i;
+        continue;
+      }
+      const LampInWorld& lamp = lamps_[i];
+      // The box's reach along the lamp's axis from its centre (the support of the placed box).
+      const Eigen::Vector3f axis_in_mesh =
+          (model.block<3, 3>(0, 0).transpose() * lamp.direction).cwiseAbs();
+      for (const Eigen::AlignedBox3f& cell : mesh.cells) {
+        const Eigen::Vector3f c = (model * cell.center().homogeneous()).head<3>();
+        const Eigen::Vector3f half = 0.5f * cell.sizes();
+        // Wholly behind the lamp (a cone narrower than a half-space), or outside its cone
+        // or its reach by the cell's bounding sphere.
+        if (lamp.outer_angle < 1.5f &&
+            (c - lamp.position).dot(lamp.direction) + half.dot(axis_in_mesh) < 0) {
+          continue;
+        }
+        if (LampReaches(lamp, c, half.norm() * scale, eye, extinction, view_extinction,
+                        reflectance)) {
+          mask |= 1u << i;
+          break;
+        }
       }
     }
     return mask;
@@ -603,7 +684,8 @@ class RendererImpl {
       const float radius = mesh.bound.radius * float(object.scale.cwiseAbs().maxCoeff());
       if (!SphereInFrustum(view_projection, centre, radius)) continue;
       const Material& m = object.material;
-      const unsigned mask = LampMask(centre, radius, eye, extinction, view_extinction, m);
+      const unsigned mask = LampMask(mesh, model_f, float(object.scale.cwiseAbs().maxCoeff()), true,
+                                     eye, extinction, view_extinction, m);
       const GlProgram& program = MeshProgram(mask, false, ShadesHighlights(m));
       UseMeshProgram(program, scene, camera, options, view_projection);
       Eigen::Matrix4f normal_matrix = Eigen::Matrix4f::Identity();
@@ -690,6 +772,7 @@ class RendererImpl {
       gl_.BindVertexArray(0);
       mesh.index_count = int(data.indices.size());
       mesh.sides = ClosedSurfaceSides(data);
+      mesh.cells = TouchedCells(data, box);
       meshes_.push_back(mesh);
     }
   }
