@@ -184,9 +184,11 @@ void main() {
     vec3 l = normalize(u_light_pos[i] - v_position);
     vec3 radiance = Cone(i, dot(-l, u_light_dir[i])) * v_lamp[i];
     diffuse += radiance * max(dot(n, l), 0.0);
+#ifdef SPECULAR
     // Schlick's rational stand-in for pow(n.h, shininess): no exp/log per pixel.
     float nh = max(dot(n, normalize(l + v)), 0.0);
     specular += radiance * (nh / (u_shininess - u_shininess * nh + nh));
+#endif
   }
   specular *= u_specular;
   vec3 colour = u_albedo * (ambient + diffuse + u_emissive) + specular;
@@ -263,12 +265,19 @@ struct BoundingSphere {
   float radius = 0;
 };
 
+constexpr int kLampCells = 8;
+
 struct GpuMesh {
   unsigned vao = 0;
   unsigned vbo = 0;
   unsigned ebo = 0;
   int index_count = 0;
   BoundingSphere bound;
+  // Boxes around the mesh's surface in the cells of a kLampCells^3 grid over its bounds (mesh
+  // frame [m]): a lamp must reach one of them to be shaded on the mesh. One sphere around a
+  // hull 110 m long holds every lamp near it, whatever way the lamp points.
+  std::vector<Eigen::AlignedBox3f> cells;
+  SurfaceSides sides = SurfaceSides::kBoth;  // which faces can be seen: the rest are culled
 };
 
 // An instance batch's vertex array: the mesh's buffers and a buffer of per-copy poses.
@@ -290,6 +299,64 @@ struct LampInWorld {
 // Below this linear radiance (before exposure) a lamp's light on a surface is not worth shading:
 // added to the darkest water the scenes show (about 3e-3), it moves the display by under 1/255.
 constexpr float kNegligibleLampRadiance = 1e-4f;
+
+// A material whose specular reflectance is below this fraction of its largest diffuse albedo is
+// shaded without highlights: at the peak of the lobe the highlight would add under a tenth of
+// the diffuse light the same lamp gives (the sand's 0.02 against 0.5), in a spot a few pixels
+// wide, and the seabed it concerns fills much of most views. It saves a normalisation and a
+// division per lamp per pixel.
+constexpr float kNegligibleSpecular = 0.1f;
+
+// The boxes, one per cell of a kLampCells^3 grid over box, around the parts of the triangles of
+// data in that cell (by each triangle's bounding box, so a large triangle counts in every cell it
+// may cross): their union covers the whole surface, and each is no larger than its piece of it.
+std::vector<Eigen::AlignedBox3f> TouchedCells(const MeshData& data,
+                                              const Eigen::AlignedBox3f& box) {
+  std::vector<Eigen::AlignedBox3f> grid(kLampCells * kLampCells * kLampCells);
+  if (box.isEmpty()) return {};
+  const Eigen::Vector3f size = box.sizes().cwiseMax(1e-6f) / float(kLampCells);
+  auto cell_of = [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector3f c = ((p - box.min()).cwiseQuotient(size)).array().floor();
+    return c.cwiseMax(0.0f).cwiseMin(float(kLampCells - 1)).cast<int>().eval();
+  };
+  for (std::size_t t = 0; t + 2 < data.indices.size(); t += 3) {
+    Eigen::AlignedBox3f triangle;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint32_t index = data.indices[t + k];
+      if (index < data.positions.size()) triangle.extend(data.positions[index]);
+    }
+    if (triangle.isEmpty()) continue;
+    const Eigen::Vector3i lo = cell_of(triangle.min());
+    const Eigen::Vector3i hi = cell_of(triangle.max());
+    for (int x = lo.x(); x <= hi.x(); ++x) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int z = lo.z(); z <= hi.z(); ++z) {
+          const Eigen::Vector3f corner =
+              box.min() + size.cwiseProduct(Eigen::Vector3f(float(x), float(y), float(z)));
+          // The outer cells reach to the bounds (rounding may put a vertex just past them).
+          Eigen::AlignedBox3f cell(corner, corner + size);
+          if (x == 0) cell.min().x() = box.min().x();
+          if (y == 0) cell.min().y() = box.min().y();
+          if (z == 0) cell.min().z() = box.min().z();
+          if (x == kLampCells - 1) cell.max().x() = box.max().x();
+          if (y == kLampCells - 1) cell.max().y() = box.max().y();
+          if (z == kLampCells - 1) cell.max().z() = box.max().z();
+          grid[std::size_t((x * kLampCells + y) * kLampCells + z)].extend(
+              triangle.intersection(cell));
+        }
+      }
+    }
+  }
+  std::vector<Eigen::AlignedBox3f> cells;
+  for (const Eigen::AlignedBox3f& cell : grid) {
+    if (!cell.isEmpty()) cells.push_back(cell);
+  }
+  return cells;
+}
+
+bool ShadesHighlights(const Material& m) {
+  return m.specular >= kNegligibleSpecular * m.albedo.maxCoeff() && m.specular > 0;
+}
 
 // Whether lamp `lamp` can add visible light anywhere in the sphere (c, r) [m, world]: inside its
 // cone (the shader's smoothstep is exactly 0 outside the outer angle), and, at the nearest
@@ -408,13 +475,14 @@ class RendererImpl {
   }
 
  private:
-  // The mesh program that shades the lamps in light_mask (bit i: lamp i), for single objects or
-  // for instance batches, compiled on first use.
-  const GlProgram& MeshProgram(unsigned light_mask, bool instanced) {
-    GlProgram& program = mesh_programs_[instanced ? 1 : 0][light_mask];
+  // The mesh program that shades the lamps in light_mask (bit i: lamp i), with or without
+  // highlights, for single objects or for instance batches, compiled on first use.
+  const GlProgram& MeshProgram(unsigned light_mask, bool instanced, bool highlights) {
+    GlProgram& program = mesh_programs_[instanced ? 1 : 0][highlights ? 1 : 0][light_mask];
     if (program.id() == 0) {
       const std::string defines = std::string(instanced ? "#define INSTANCED\n" : "") +
-                                  "#define LIGHT_MASK " + std::to_string(light_mask) + "\n";
+                                  (highlights ? "#define SPECULAR\n" : "") + "#define LIGHT_MASK " +
+                                  std::to_string(light_mask) + "\n";
       program = GlProgram(gl_, WaterShader((defines + kMeshVertex).c_str()).c_str(),
                           WaterShader((defines + kMeshFragment).c_str()).c_str());
     }
@@ -449,16 +517,17 @@ class RendererImpl {
       for (const Eigen::Isometry3f& X : batch.X_WO) {
         const Eigen::Vector3f centre = X * mesh.bound.centre;
         if (!SphereInFrustum(view_projection, centre, mesh.bound.radius)) continue;
-        mask |=
-            LampMask(centre, mesh.bound.radius, eye, extinction, view_extinction, batch.material);
+        mask |= LampMask(mesh, X.matrix(), 1.0f, false, eye, extinction, view_extinction,
+                         batch.material);
         instance_data_.insert(instance_data_.end(), X.matrix().data(), X.matrix().data() + 16);
       }
       const int copies = int(instance_data_.size() / 16);
       if (copies == 0) continue;
       const GpuBatch& gpu = BatchArrays(b, batch.mesh);
-      const GlProgram& program = MeshProgram(mask, true);
+      const GlProgram& program = MeshProgram(mask, true, ShadesHighlights(batch.material));
       UseMeshProgram(program, scene, camera, options, view_projection);
       SetMaterialUniforms(program, batch.material);
+      SetFaceCulling(mesh.sides, false);  // the copies' poses are rigid: no mirror images
       gl_.BindVertexArray(gpu.vao);
       gl_.BindBuffer(GL_ARRAY_BUFFER, gpu.instance_vbo);
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(instance_data_.size() * sizeof(float)),
@@ -470,18 +539,58 @@ class RendererImpl {
     }
   }
 
-  // The lamps (bit i: lamp i) that can light the sphere (centre, radius) [m, world] of material m.
-  unsigned LampMask(const Eigen::Vector3f& centre, float radius, const Eigen::Vector3f& eye,
-                    const Eigen::Vector3f& extinction, const Eigen::Vector3f& view_extinction,
-                    const Material& m) const {
+  // The lamps (bit i: lamp i) that can light mesh, placed by model (scaled by at most scale),
+  // of material m: those that reach its bounding sphere and, if by_cells, one of its cells (an
+  // instance batch of a thousand copies tests the spheres only: the cells would cost more than
+  // they save there).
+  unsigned LampMask(const GpuMesh& mesh, const Eigen::Matrix4f& model, float scale, bool by_cells,
+                    const Eigen::Vector3f& eye, const Eigen::Vector3f& extinction,
+                    const Eigen::Vector3f& view_extinction, const Material& m) const {
+    const float reflectance = m.albedo.maxCoeff() + m.specular + m.emissive;
+    const Eigen::Vector3f centre = (model * mesh.bound.centre.homogeneous()).head<3>();
     unsigned mask = 0;
     for (std::size_t i = 0; i < lamps_.size(); ++i) {
-      if (LampReaches(lamps_[i], centre, radius, eye, extinction, view_extinction,
-                      m.albedo.maxCoeff() + m.specular + m.emissive)) {
+      if (!LampReaches(lamps_[i], centre, mesh.bound.radius * scale, eye, extinction,
+                       view_extinction, reflectance)) {
+        continue;
+      }
+      if (!by_cells || mesh.cells.empty()) {
         mask |= 1u << i;
+        continue;
+      }
+      const LampInWorld& lamp = lamps_[i];
+      // The box's reach along the lamp's axis from its centre (the support of the placed box).
+      const Eigen::Vector3f axis_in_mesh =
+          (model.block<3, 3>(0, 0).transpose() * lamp.direction).cwiseAbs();
+      for (const Eigen::AlignedBox3f& cell : mesh.cells) {
+        const Eigen::Vector3f c = (model * cell.center().homogeneous()).head<3>();
+        const Eigen::Vector3f half = 0.5f * cell.sizes();
+        // Wholly behind the lamp (a cone narrower than a half-space), or outside its cone
+        // or its reach by the cell's bounding sphere.
+        if (lamp.outer_angle < 1.5f &&
+            (c - lamp.position).dot(lamp.direction) + half.dot(axis_in_mesh) < 0) {
+          continue;
+        }
+        if (LampReaches(lamp, c, half.norm() * scale, eye, extinction, view_extinction,
+                        reflectance)) {
+          mask |= 1u << i;
+          break;
+        }
       }
     }
     return mask;
+  }
+
+  // Culls the faces of a closed surface that can only be seen from inside it, so they are never
+  // rasterised and shaded (without this a hull's far side, drawn before its near side, went
+  // through the whole lamp loop). A mirroring scale turns the winding over.
+  void SetFaceCulling(SurfaceSides sides, bool mirrored) {
+    if (sides == SurfaceSides::kBoth) {
+      gl_.Disable(GL_CULL_FACE);
+      return;
+    }
+    gl_.Enable(GL_CULL_FACE);
+    gl_.CullFace((sides == SurfaceSides::kCounterClockwiseOut) != mirrored ? GL_BACK : GL_FRONT);
   }
 
   void SetMaterialUniforms(const GlProgram& program, const Material& m) {
@@ -575,8 +684,9 @@ class RendererImpl {
       const float radius = mesh.bound.radius * float(object.scale.cwiseAbs().maxCoeff());
       if (!SphereInFrustum(view_projection, centre, radius)) continue;
       const Material& m = object.material;
-      const unsigned mask = LampMask(centre, radius, eye, extinction, view_extinction, m);
-      const GlProgram& program = MeshProgram(mask, false);
+      const unsigned mask = LampMask(mesh, model_f, float(object.scale.cwiseAbs().maxCoeff()), true,
+                                     eye, extinction, view_extinction, m);
+      const GlProgram& program = MeshProgram(mask, false, ShadesHighlights(m));
       UseMeshProgram(program, scene, camera, options, view_projection);
       Eigen::Matrix4f normal_matrix = Eigen::Matrix4f::Identity();
       normal_matrix.block<3, 3>(0, 0) =
@@ -584,6 +694,7 @@ class RendererImpl {
       gl_.UniformMatrix4fv(program.Uniform("u_model"), 1, GL_FALSE, model_f.data());
       gl_.UniformMatrix4fv(program.Uniform("u_normal_matrix"), 1, GL_FALSE, normal_matrix.data());
       SetMaterialUniforms(program, m);
+      SetFaceCulling(mesh.sides, object.scale.prod() < 0);
       gl_.BindVertexArray(mesh.vao);
       gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
       ++statistics_.draw_calls;
@@ -592,6 +703,7 @@ class RendererImpl {
     DrawInstanceBatches(scene, camera, options, view_projection, extinction, view_extinction);
 
     // The water behind everything, drawn where nothing else was (depth test at the far plane).
+    gl_.Disable(GL_CULL_FACE);
     SetWaterUniforms(background_program_, scene, camera, options.look);
     const Eigen::Matrix4f inverse = view_projection.inverse();
     gl_.UniformMatrix4fv(background_program_.Uniform("u_inverse_view_projection"), 1, GL_FALSE,
@@ -659,6 +771,8 @@ class RendererImpl {
                               reinterpret_cast<void*>(3 * sizeof(float)));
       gl_.BindVertexArray(0);
       mesh.index_count = int(data.indices.size());
+      mesh.sides = ClosedSurfaceSides(data);
+      mesh.cells = TouchedCells(data, box);
       meshes_.push_back(mesh);
     }
   }
@@ -811,7 +925,7 @@ class RendererImpl {
   GlApi gl_;
   int samples_;
   static constexpr unsigned kLightMasks = 1u << RenderScene::kMaxLights;
-  GlProgram mesh_programs_[2][kLightMasks];       // [instanced][light mask]
+  GlProgram mesh_programs_[2][2][kLightMasks];    // [instanced][highlights][light mask]
   std::vector<const GlProgram*> programs_ready_;  // uniforms set for the current viewport
   std::vector<LampInWorld> lamps_;
   std::vector<GpuBatch> batches_;
