@@ -12,6 +12,7 @@
 #include "avalon/coefficients.h"
 #include "avalon/effector.h"
 #include "avalon/vehicle_file.h"
+#include "internal/compiled_model.h"
 #include "support/models.h"
 #include "support/test_world.h"
 
@@ -121,6 +122,62 @@ TEST(HydrodynamicsAction, SphereHullSurfacesAndFloatsAtArchimedesDraft) {
   world.Run(120.0);
   EXPECT_NEAR(action.state().depth, 0.0, 0.01);
   EXPECT_NEAR(action.state().wetted_fraction, 0.5, 0.01);
+}
+
+TEST(HydrodynamicsAction, ActionsOfOneModelInOneWaterShareOneCompiledModel) {
+  // The sharing that keeps a thousand actions' data in cache (docs/integration.md): one compiled
+  // model per model and water, a new one for any change of either.
+  const VehicleModel model = SphereModel(0.5, 1.0, 0.3);
+  const Water water({}, Vector3(0, 0, -9.81));
+  const auto shared = internal::SharedModelFor(model, water);
+  EXPECT_EQ(internal::SharedModelFor(model, water), shared);
+  VehicleModel heavier = model;
+  heavier.mass.mass = std::nextafter(model.mass.mass, 2 * model.mass.mass);
+  EXPECT_NE(internal::SharedModelFor(heavier, water), shared);
+  VehicleModel renamed_term = model;
+  ASSERT_FALSE(renamed_term.terms.empty());
+  renamed_term.terms[0].name += "'";
+  EXPECT_NE(internal::SharedModelFor(renamed_term, water), shared);
+  const Water other_water({}, Vector3(0, 0, -9.81));
+  EXPECT_NE(internal::SharedModelFor(model, other_water), shared);
+}
+
+TEST(HydrodynamicsAction, ActionsSharingAModelMoveAsEachWouldAlone) {
+  // Three actions of one model in one world: one plain, one carrying a payload, one on a hull
+  // that breaks the surface (the last two step with constants of their own). Each moves bit for
+  // bit as the same action alone in its own world: sharing the compiled model changes nothing.
+  // Half the water's density, so that the third floats in the surface.
+  const VehicleModel model = SphereModel(0.5, 0.5, 0.3);
+  const Vector3 start[3] = {Vector3(0, 0, 20), Vector3(5, 0, 20), Vector3(0, 5, 0.2)};
+  auto customise = [](int i, HydrodynamicsAction& a) {
+    if (i == 1) a.AddEffector(std::make_unique<Payload>("people", 50.0, Vector3(0.1, 0, 0)));
+    if (i == 2) a.SetHull(std::make_unique<SphereHull>(0.5, Vector3::Zero()));
+    a.SetControl(kRudder, 0.1 * i);
+  };
+  Vector6 nu;
+  nu << 0.5, 0.1, -0.05, 0.02, 0.01, 0.1;
+  TestWorld together;
+  HydrodynamicsAction* shared[3];
+  for (int i = 0; i < 3; ++i) {
+    shared[i] = &together.AddVehicle(model, start[i]);
+    customise(i, *shared[i]);
+    together.SetBodyVelocity(*shared[i], nu);
+  }
+  together.Run(2.0);
+  for (int i = 0; i < 3; ++i) {
+    TestWorld alone;
+    HydrodynamicsAction& a = alone.AddVehicle(model, start[i]);
+    customise(i, a);
+    alone.SetBodyVelocity(a, nu);
+    alone.Run(2.0);
+    const VehicleState &s = shared[i]->state(), &t = a.state();
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(s.p_WoO_W[j], t.p_WoO_W[j]) << "vehicle " << i;
+    for (int j = 0; j < 6; ++j) EXPECT_EQ(s.nu_r[j], t.nu_r[j]) << "vehicle " << i;
+    EXPECT_EQ(s.mass, t.mass) << "vehicle " << i;
+    EXPECT_EQ(s.wetted_fraction, t.wetted_fraction) << "vehicle " << i;
+  }
+  EXPECT_LT(shared[2]->state().wetted_fraction, 1.0);  // the third did break the surface
+  EXPECT_GT(shared[1]->state().mass, model.mass.mass);
 }
 
 TEST(HydrodynamicsAction, WrenchesStayThoseOfTheLastSubstep) {

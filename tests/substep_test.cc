@@ -107,9 +107,10 @@ TEST_P(SubstepLanesTest, FourLanesComputeExactlyWhatOneComputes) {
   const internal::CompiledModel compiled(
       LoadVehicleModel(std::string(AVALON_ASSETS_DIR) + "/vehicles/" + GetParam() + ".toml"),
       water.density());
+  internal::ScaledCoefficients scaled;
   internal::SubstepConstants c;
-  compiled.FillConstants(water, 1.0 / 60.0, &c);
-  compiled.SetDampingScale(1.0 / 60.0, 1.0, &c);
+  compiled.FillConstants(water, 1.0 / 60.0, &scaled, &c);
+  compiled.SetDampingScale(1.0 / 60.0, 1.0, &scaled, &c);
   // A destabilising surge term (the sign of a thrust-like coefficient, grossly overstated): where
   // |u| is large it makes the first pivot negative, and that lane must be solved with pivoting.
   std::vector<double> coefficients(c.scaled_coefficients, c.scaled_coefficients + c.terms_end[4]);

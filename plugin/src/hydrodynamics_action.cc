@@ -17,13 +17,56 @@
 
 namespace avalon {
 
+// What an action keeps between substeps is small: the lanes of a substep live on the stack, the
+// compiled model and the constants of the plain case are shared by every action of the model and
+// water (internal::SharedModel). A thousand actions of one vehicle then touch about a kilobyte
+// each per substep, not four (docs/integration.md, "Where the actions' extra world-step time
+// goes").
 struct HydrodynamicsAction::Substep {
-  Substep(const VehicleModel& model, double density) : compiled(model, density) {}
-  internal::CompiledModel compiled;
-  internal::SubstepConstants constants;
-  internal::SubstepLanes<double> lanes{};  ///< of the last reading and step
+  // Constants of the action's own: a hull that breaks the surface (hydrostatics, added mass and
+  // damping scaled by the wetted fraction) or payloads (the mass matrix).
+  struct Own {
+    internal::ScaledCoefficients scaled;
+    internal::SubstepConstants constants;
+  };
+  explicit Substep(std::shared_ptr<internal::SharedModel> m)
+      : shared(std::move(m)),
+        compiled(shared->compiled),
+        constants(&shared->constants),
+        scaled(&shared->scaled) {}
+
+  bool owns_constants() const { return own && constants == &own->constants; }
+  /// Allocates the own constants, outside the substep (SetHull, AddEffector).
+  void PrepareOwn() {
+    if (own) return;
+    own = std::make_unique<Own>();
+    own->scaled.values.resize(size_t(compiled.terms_end()[4]));
+  }
+  /// Steps with the own constants from now on, starting from a copy of those in use: no
+  /// allocation (PrepareOwn sized them).
+  void UseOwn() {
+    if (owns_constants()) return;
+    own->constants = *constants;
+    std::copy(scaled->values.begin(), scaled->values.end(), own->scaled.values.begin());
+    own->scaled.dt = scaled->dt;
+    own->scaled.damping_scale = scaled->damping_scale;
+    own->constants.scaled_coefficients = own->scaled.values.data();
+    constants = &own->constants;
+    scaled = &own->scaled;
+  }
+
+  std::shared_ptr<internal::SharedModel> shared;
+  const internal::CompiledModel& compiled;
+  internal::SubstepConstants* constants;  ///< &shared->constants, or &own->constants
+  internal::ScaledCoefficients* scaled;   ///< the coefficients constants points to
+  std::unique_ptr<Own> own;
   internal::VelocityShadow shadow;
   internal::CurrentMemory current;
+  // What wrenches() needs of the last substep's lanes: the velocity it started from, and τ when
+  // the current's acceleration added to it (else τ is the effectors' wrench).
+  double nu_r_start[6] = {};
+  double tau[6] = {};
+  bool current_accelerated = false;
 };
 
 namespace {
@@ -42,14 +85,12 @@ void LatchFault(StateFault fault, double value, VehicleState* s) {
 
 // A state beyond what the model declares it is good for (ModelLimits), or not finite. The
 // negated comparisons catch NaN.
-void CheckLimits(const ModelLimits& limits, VehicleState* s) {
-  // Within both limits (the common case) without a square root; NaN fails the comparison.
+void CheckLimits(const ModelLimits& limits, const internal::SubstepConstants& c, VehicleState* s) {
+  // Within both limits (the common case) without a square root (c holds the limits squared);
+  // NaN fails the comparison.
   const double speed2 = s->nu_r.head<3>().squaredNorm();
   const double rate2 = s->nu_r.tail<3>().squaredNorm();
-  if (speed2 <= limits.max_speed * limits.max_speed &&
-      rate2 <= limits.max_angular_rate * limits.max_angular_rate) {
-    return;
-  }
+  if (speed2 <= c.max_speed_squared && rate2 <= c.max_angular_rate_squared) return;
   const double speed = s->nu_r.head<3>().norm();
   const double rate = s->nu_r.tail<3>().norm();
   if (!std::isfinite(speed) || !std::isfinite(rate)) {
@@ -68,7 +109,7 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
                                          const Water& water, const HydrodynamicsSettings& settings)
     : body_(body), water_(water), settings_(settings) {
   if (body_ == nullptr) throw std::invalid_argument("HydrodynamicsAction: body is null");
-  substep_ = std::make_unique<Substep>(model, water_.density());
+  substep_ = std::make_unique<Substep>(internal::SharedModelFor(model, water_));
   const internal::CompiledModel& compiled = substep_->compiled;
   saved_flags_ = internal::TakeOverBody(body_, compiled.bullet_mass(), compiled.bullet_inertia_B(),
                                         "HydrodynamicsAction");
@@ -77,8 +118,7 @@ HydrodynamicsAction::HydrodynamicsAction(btRigidBody* body, const VehicleModel& 
       m.hydrostatics.displaced_volume,
       m.R_BS * (m.hydrostatics.center_of_buoyancy - m.mass.center_of_gravity));
 
-  internal::SubstepConstants& c = substep_->constants;
-  compiled.FillConstants(water_, 0.0, &c);
+  const internal::SubstepConstants& c = *substep_->constants;
   mass_matrix_ = Eigen::Map<const Matrix6>(c.M);
   state_.mass = c.mass;
   state_.center_of_gravity = Vec3(c.r_g);
@@ -106,6 +146,10 @@ void HydrodynamicsAction::SetHull(std::unique_ptr<Hull> hull) {
     throw std::invalid_argument("HydrodynamicsAction::SetHull: hull volume must be positive");
   hull_ = std::move(hull);
   hull_is_always_submerged_ = dynamic_cast<const SubmergedHull*>(hull_.get()) != nullptr;
+  if (!hull_is_always_submerged_) {
+    substep_->PrepareOwn();
+    substep_->UseOwn();
+  }
   if (body_ != nullptr) RefreshState();
 }
 
@@ -113,6 +157,7 @@ void HydrodynamicsAction::AddEffectorImpl(std::unique_ptr<Effector> effector) {
   if (!effector) throw std::invalid_argument("HydrodynamicsAction::AddEffector: effector is null");
   effectors_.push_back(std::move(effector));
   effector_wrenches_.emplace_back();
+  substep_->PrepareOwn();  // for payloads it may carry
 }
 
 Effector* HydrodynamicsAction::FindEffector(std::string_view name) const {
@@ -130,17 +175,17 @@ void HydrodynamicsAction::SetControl(ControlSlot slot, double value) {
 }
 
 double HydrodynamicsAction::KineticEnergy() const {
-  return internal::KineticEnergy(substep_->constants, state_.nu, state_.nu_r);
+  return internal::KineticEnergy(*substep_->constants, state_.nu, state_.nu_r);
 }
 
-void HydrodynamicsAction::ReadState() {
+void HydrodynamicsAction::ReadState(Lanes* l) {
   Substep& k = *substep_;
   // A uniform current that has not changed since the last substep read it is what it read.
   const bool known = k.current.valid && k.current.revision == water_.current_revision() &&
                      water_.settings().current.profile.empty();
-  internal::ReadVehicle(*body_, k.shadow, k.constants, water_, &k.lanes,
+  internal::ReadVehicle(*body_, k.shadow, *k.constants, water_, l,
                         known ? k.current.current_W : nullptr);
-  internal::SetStateFromReading(k.lanes, water_, &state_);
+  internal::SetStateFromReading(*l, water_, &state_);
 }
 
 void HydrodynamicsAction::RefreshState() {
@@ -150,37 +195,43 @@ void HydrodynamicsAction::RefreshState() {
   if (diagnostics_pending_) wrenches();  // they belong to the velocity the last substep ended with
   // The body as it is now, velocity included: what was set by hand is not an outside impulse.
   substep_->shadow.valid = false;
-  ReadState();  // mass and CG stay as the last substep (or the constructor) left them
-  UpdateHydrostatics();
-  UpdateAddedMass(false);  // the velocity is taken as it is
+  Lanes l;
+  ReadState(&l);  // mass and CG stay as the last substep (or the constructor) left them
+  UpdateHydrostatics(l);
+  UpdateAddedMass(false, &l);  // the velocity is taken as it is
 }
 
-void HydrodynamicsAction::UpdateHydrostatics() {
+void HydrodynamicsAction::UpdateHydrostatics(const Lanes& l) {
   VehicleState& s = state_;
   const VehicleModel& model = substep_->compiled.model();
-  internal::SubstepConstants& c = substep_->constants;
   if (hull_is_always_submerged_) {
     s.wetted_fraction = 1;
     s.submerged_volume = model.hydrostatics.displaced_volume;
     s.center_of_buoyancy = model.hydrostatics.center_of_buoyancy;
   } else {
     // The hull gives the submerged part; its shift of the centroid is added to the model's CB.
-    const internal::SubstepLanes<double>& l = substep_->lanes;
     const SubmergedVolume sub = hull_->Submerged(Mat3(l.R_WB), Vec3(l.p_WB), water_);
     s.wetted_fraction = std::clamp(sub.volume / hull_->volume(), 0.0, 1.0);
     s.submerged_volume = model.hydrostatics.displaced_volume * s.wetted_fraction;
     s.center_of_buoyancy = model.hydrostatics.center_of_buoyancy +
                            model.R_BS.transpose() * (sub.centroid_B - hull_->centroid_B());
   }
-  c.buoyant_mass = water_.density() * s.submerged_volume;
-  for (int i = 0; i < 3; ++i) c.r_b[i] = s.center_of_buoyancy[i];
+  // Shared constants hold the model's ∇ and CB already (a hull that breaks the surface has its
+  // own constants: SetHull).
+  if (substep_->owns_constants()) {
+    internal::SubstepConstants& c = *substep_->constants;
+    c.buoyant_mass = water_.density() * s.submerged_volume;
+    for (int i = 0; i < 3; ++i) c.r_b[i] = s.center_of_buoyancy[i];
+  }
 }
 
-void HydrodynamicsAction::UpdateAddedMass(bool conserve) {
+void HydrodynamicsAction::UpdateAddedMass(bool conserve, Lanes* lanes) {
   Substep& k = *substep_;
-  internal::SubstepConstants& c = k.constants;
   const double f = settings_.scale_added_mass_with_wetted_fraction ? state_.wetted_fraction : 1.0;
-  if (f == c.added_mass_scale) return;  // always, for a hull that never breaks the surface
+  // Always, for a hull that never breaks the surface (so shared constants are never written).
+  if (f == k.constants->added_mass_scale) return;
+  k.UseOwn();  // already, for a hull that breaks the surface (SetHull)
+  internal::SubstepConstants& c = *k.constants;
   // Added mass through the surface (docs/integration.md): M_A scales with the submerged fraction.
   const double f_old = c.added_mass_scale;
   const Vector6 M_old_nu_r = Eigen::Map<const Matrix6>(c.M) * state_.nu_r;
@@ -194,7 +245,7 @@ void HydrodynamicsAction::UpdateAddedMass(bool conserve) {
   // water left behind keeps its own momentum and the body keeps its velocity: ½ ν_rᵀ M ν_r falls.
   if (conserve && f > f_old) {
     const Vector6 nu_r = Eigen::Map<const Matrix6>(c.M_inverse) * M_old_nu_r;
-    internal::SubstepLanes<double>& l = k.lanes;
+    Lanes& l = *lanes;
     for (int i = 0; i < 6; ++i) l.nu_r[i] = l.nu[i] = nu_r[i];
     for (int i = 0; i < 3; ++i) l.nu[i] += state_.current_S[i];
     state_.nu_r = nu_r;
@@ -215,10 +266,9 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   diagnostics_pending_ = false;  // superseded: this substep overwrites what they were made of
 
   Substep& k = *substep_;
-  internal::SubstepConstants& c = k.constants;
-  internal::SubstepLanes<double>& l = k.lanes;
+  Lanes l;  // on the stack: one set of lines for every action of a world
   VehicleState& s = state_;
-  ReadState();
+  ReadState(&l);
 
   // Effectors: actuators, ballast, payloads, the skirt (without any, the output stays empty).
   EffectorOutput& out = effector_output_;
@@ -237,6 +287,8 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   }
   // Without payloads the mass matrix stays what the last payload-free substep left.
   if (!out.point_masses.empty() || has_payloads_) {
+    k.UseOwn();  // prepared when the effectors were added
+    internal::SubstepConstants& c = *k.constants;
     const Matrix6 M_old = Eigen::Map<const Matrix6>(c.M);
     k.compiled.SetMassProperties(out.point_masses.data(), int(out.point_masses.size()), &c);
     // Momentum, not velocity, survives a change of mass (internal/mass_change.h). The first
@@ -261,19 +313,19 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   // A hull that never breaks the surface keeps the hydrostatics and the added mass RefreshState
   // set (both independent of payloads).
   if (!hull_is_always_submerged_) {
-    UpdateHydrostatics();
-    UpdateAddedMass(masses_established_);
+    UpdateHydrostatics(l);
+    UpdateAddedMass(masses_established_, &l);
   }
+  const internal::SubstepConstants& c = *k.constants;
   masses_established_ = true;
   damping_scale_ = settings_.scale_damping_with_wetted_fraction ? s.wetted_fraction : 1.0;
-  k.compiled.SetDampingScale(dt, damping_scale_, &c);
-  for (int i = 0; i < kControlSlots; ++i) l.controls[i] = controls_[i];
-  for (int i = 0; i < 3; ++i) {
-    l.tau[i] = out.wrench.force[i];
-    l.tau[3 + i] = out.wrench.moment[i];
-  }
-  internal::MeetCurrentAcceleration(c, water_, dt, l.R_WS, l.current_W, l.position_ned[2],
-                                    &k.current, l.tau);
+  k.compiled.SetDampingScale(dt, damping_scale_, k.scaled, k.constants);
+  // memcpy: the lanes (on the stack) never overlap the action, and the compiler need not check.
+  std::memcpy(l.controls, controls_, sizeof(l.controls));
+  std::memcpy(l.tau, out.wrench.force.data(), 3 * sizeof(double));
+  std::memcpy(l.tau + 3, out.wrench.moment.data(), 3 * sizeof(double));
+  k.current_accelerated = internal::MeetCurrentAcceleration(c, water_, dt, l.R_WS, l.current_W,
+                                                            l.position_ned[2], &k.current, l.tau);
 
   // The step (internal/substep.h): hydrostatics, terms, cross-flow, Coriolis, the implicit solve.
   internal::Step(c, &l);
@@ -282,9 +334,11 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
     return;
   }
 
-  // The diagnostics are computed when asked for (wrenches()).
+  // The diagnostics are computed when asked for (wrenches()), from what they need of the lanes.
   substep_dt_ = dt;
   diagnostics_pending_ = true;
+  std::memcpy(k.nu_r_start, l.nu_r, sizeof(k.nu_r_start));
+  if (k.current_accelerated) std::memcpy(k.tau, l.tau, sizeof(k.tau));
 
   const bool has_contact_wrench = !effectors_.empty() && (!out.contact_wrench.force.isZero(0) ||
                                                           !out.contact_wrench.moment.isZero(0));
@@ -298,17 +352,17 @@ void HydrodynamicsAction::updateAction(btCollisionWorld*, btScalar bullet_dt) {
                                         btScalar(l.angular_impulse_W[2])));
     k.shadow.Remember(*body_, l.v_next_W, l.w_next_W, l.nu_r_next, l.current_W);
   } else {
-    ApplyWithContactWrench();
+    ApplyWithContactWrench(&l);
   }
   s.nu = s.nu_r;
   s.nu.head<3>() += s.current_S;
-  CheckLimits(k.compiled.model().limits, &s);
+  CheckLimits(k.compiled.model().limits, c, &s);
 }
 
-void HydrodynamicsAction::ApplyWithContactWrench() {
+void HydrodynamicsAction::ApplyWithContactWrench(Lanes* lanes) {
   Substep& k = *substep_;
-  const internal::SubstepConstants& c = k.constants;
-  internal::SubstepLanes<double>& l = k.lanes;
+  const internal::SubstepConstants& c = *k.constants;
+  Lanes& l = *lanes;
   const VehicleState& s = state_;
   const EffectorOutput& out = effector_output_;
   const double dt = c.dt;
@@ -349,17 +403,21 @@ const WrenchBreakdown& HydrodynamicsAction::wrenches() const {
   if (diagnostics_pending_) {
     // The forces of the last substep, with the velocity it ended with.
     const internal::CompiledModel& compiled = substep_->compiled;
-    const internal::SubstepConstants& c = substep_->constants;
+    const internal::SubstepConstants& c = *substep_->constants;
     const VehicleState& s = state_;
-    // The lanes and the effectors' output stay as the substep left them until the next substep
-    // (or RefreshState, which asks for these first).
-    const Vector6 nu_r_start = Eigen::Map<const Vector6>(substep_->lanes.nu_r);
+    // What the substep kept of its lanes, and the effectors' output, stay as it left them until
+    // the next substep (or RefreshState, which asks for these first).
+    const Vector6 nu_r_start = Eigen::Map<const Vector6>(substep_->nu_r_start);
     wrenches_.effectors = effector_output_.wrench;
     wrenches_.contact = effector_output_.contact_wrench;
     // The step's τ is the effectors' wrench plus the current's acceleration (updateAction).
-    wrenches_.current_acceleration = Wrench::FromVector(
-        Eigen::Map<const Vector6>(substep_->lanes.tau) -
-        (Vector6() << effector_output_.wrench.force, effector_output_.wrench.moment).finished());
+    wrenches_.current_acceleration =
+        substep_->current_accelerated
+            ? Wrench::FromVector(
+                  Eigen::Map<const Vector6>(substep_->tau) -
+                  (Vector6() << effector_output_.wrench.force, effector_output_.wrench.moment)
+                      .finished())
+            : Wrench{};
     const Vector3 g_S = s.R_WS.transpose() * water_.gravity_W();
     const Vector3 weight = s.mass * g_S;
     const Vector3 buoyancy = -water_.density() * s.submerged_volume * g_S;

@@ -25,24 +25,24 @@ using internal::Pack4;
 using internal::SubstepLanes;
 constexpr int kLanes = internal::LaneInfo<Pack4>::kWidth;
 
-void ReadKinematicsBaseline(const internal::SubstepConstants& c, SubstepLanes<Pack4>* l) {
-  internal::ReadKinematics(c, l);
+void ReadFleetGroupBaseline(const internal::SubstepConstants& c, const internal::FleetGroup& g,
+                            const internal::Mask4& own, SubstepLanes<Pack4>* l) {
+  internal::ReadFleetGroup(c, g, own, l);
 }
-void StepBaseline(const internal::SubstepConstants& c, SubstepLanes<Pack4>* l) {
-  internal::RelativeVelocity(l);
-  internal::Step(c, l);
-  internal::CheckWithinLimits(c, l);
+void StepFleetGroupBaseline(const internal::SubstepConstants& c, SubstepLanes<Pack4>* l,
+                            internal::FleetGroup* g) {
+  internal::StepFleetGroup(c, l, g);
 }
 
 internal::FleetKernels ChooseKernels(HydrodynamicsFleet::InstructionSet set) {
 #if defined(AVALON_FLEET_AVX)
   if (set == HydrodynamicsFleet::InstructionSet::kBest && __builtin_cpu_supports("avx")) {
-    return {internal::ReadKinematicsAvx, internal::StepAvx, "AVX"};
+    return {internal::ReadFleetGroupAvx, internal::StepFleetGroupAvx, "AVX"};
   }
 #else
   (void)set;
 #endif
-  return {ReadKinematicsBaseline, StepBaseline, "baseline"};
+  return {ReadFleetGroupBaseline, StepFleetGroupBaseline, "baseline"};
 }
 
 }  // namespace
@@ -50,7 +50,7 @@ internal::FleetKernels ChooseKernels(HydrodynamicsFleet::InstructionSet set) {
 struct HydrodynamicsFleet::Impl {
   Impl(const VehicleModel& model, const Water& water, InstructionSet set)
       : compiled(model, water.density()), kernels(ChooseKernels(set)) {
-    compiled.FillConstants(water, 0.0, &constants);
+    compiled.FillConstants(water, 0.0, &scaled, &constants);
   }
 
   // A vehicle's velocity shadow (internal::VelocityShadow) is split: the Bullet-side part, read
@@ -66,25 +66,7 @@ struct HydrodynamicsFleet::Impl {
     double fault_time = 0;
     double fault_value = 0;
   };
-  // What persists between substeps for four vehicles, in lanes: vehicle i is lane i % 4 of group
-  // i / 4. The inputs are set by commands; ν_r and the current are the last substep's.
-  struct Group {
-    Pack4 controls[kControlSlots] = {};
-    Pack4 wrench[6] = {};
-    Pack4 nu_r[6] = {};
-    Pack4 current_S[3] = {};
-    // The velocity shadow's doubles (VelocityShadow: v_W, w_W, nu_r, current_W; has_nu_r is
-    // always true once valid).
-    Pack4 shadow_v_W[3] = {};
-    Pack4 shadow_w_W[3] = {};
-    Pack4 shadow_nu_r[6] = {};
-    Pack4 shadow_current_W[3] = {};
-    // The current's memory (internal::CurrentMemory); its revision is the fleet's
-    // memory_revision, the same for every vehicle that has had a substep.
-    Pack4 memory_current_W[3] = {};
-    Pack4 memory_depth = {};
-    internal::Mask4 memory_valid = {};
-  };
+  using Group = internal::FleetGroup;  // fleet_kernels.h
 
   /// Vehicle i's velocity shadow, whole.
   internal::VelocityShadow Shadow(int i) const {
@@ -115,6 +97,7 @@ struct HydrodynamicsFleet::Impl {
   static int lane(int i) { return i % kLanes; }
 
   internal::CompiledModel compiled;
+  internal::ScaledCoefficients scaled;
   internal::SubstepConstants constants;
   internal::FleetKernels kernels;
   std::vector<Vehicle> vehicles;
@@ -341,7 +324,7 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
   if (!(dt > 0)) return;
   Impl& f = *impl_;
   internal::SubstepConstants& c = f.constants;
-  f.compiled.SetDampingScale(dt, 1.0, &c);
+  f.compiled.SetDampingScale(dt, 1.0, &f.scaled, &c);
   const Matrix3& R_WN = water_.ned().R_WN();
   const int count = int(f.vehicles.size());
   SubstepLanes<Pack4> l;
@@ -378,23 +361,9 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
                                                         : Reading::kOutside;
       own[lane] = readings[lane] == Reading::kOwn ? -1 : 0;
     }
-    for (int i = 0; i < 3; ++i) {
-      l.v_W[i] = internal::Select(own, g.shadow_v_W[i], l.v_W[i]);
-      l.w_W[i] = internal::Select(own, g.shadow_w_W[i], l.w_W[i]);
-    }
-    for (int i = 0; i < kControlSlots; ++i) l.controls[i] = g.controls[i];
-    for (int i = 0; i < 6; ++i) l.tau[i] = g.wrench[i];
-    f.kernels.read_kinematics(c, &l);
-    // The velocity each substep starts from, as the action's (ResolveVelocity). kOwn: the
-    // shadow's body-frame ν_r⁺ plus the current in S, four at a time.
-    {
-      Pack4 current_S[3];
-      internal::MultiplyTransposed3(l.R_WS, g.shadow_current_W, current_S);
-      for (int i = 0; i < 3; ++i) {
-        l.nu[i] = internal::Select(own, g.shadow_nu_r[i] + current_S[i], l.nu[i]);
-        l.nu[3 + i] = internal::Select(own, g.shadow_nu_r[3 + i], l.nu[3 + i]);
-      }
-    }
+    // The shadow's velocity where Bullet holds what it stored, the inputs, the kinematics, and
+    // ν from the shadow (kOwn), four at a time.
+    f.kernels.read(c, g, own, &l);
     // kOutside: outside changes re-mapped through M, one lane at a time.
     for (int lane = 0; lane < used; ++lane) {
       if (readings[lane] != Reading::kOutside) continue;
@@ -438,23 +407,9 @@ void HydrodynamicsFleet::updateAction(btCollisionWorld*, btScalar bullet_dt) {
         for (int i = 0; i < 6; ++i) l.tau[i][lane] = tau[i];
       }
     }
-    for (int i = 0; i < 3; ++i) g.memory_current_W[i] = l.current_W[i];
-    g.memory_depth = l.position_ned[2];
-    g.memory_valid = internal::Mask4{-1, -1, -1, -1};
-    f.kernels.step(c, &l);
-    // Scatter: impulses to the bodies whose step was finite (as the action, leave the others and
-    // keep the velocity they were read with, and their shadows).
+    // The step, and what persists of it (the current's memory too).
+    f.kernels.step(c, &l, &g);
     const internal::Mask4 ok = l.ok;
-    for (int i = 0; i < 3; ++i) {
-      g.current_S[i] = l.current_S[i];
-      g.shadow_v_W[i] = internal::Select(ok, l.v_next_W[i], g.shadow_v_W[i]);
-      g.shadow_w_W[i] = internal::Select(ok, l.w_next_W[i], g.shadow_w_W[i]);
-      g.shadow_current_W[i] = internal::Select(ok, l.current_W[i], g.shadow_current_W[i]);
-    }
-    for (int i = 0; i < 6; ++i) {
-      g.nu_r[i] = internal::Select(ok, l.nu_r_next[i], l.nu_r[i]);
-      g.shadow_nu_r[i] = internal::Select(ok, l.nu_r_next[i], g.shadow_nu_r[i]);
-    }
     // The run-time fault check (the action's CheckLimits; the kernel compared four at a time),
     // lane by lane only on a fault.
     if (!internal::All(l.within_limits)) {

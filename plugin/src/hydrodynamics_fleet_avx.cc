@@ -7,12 +7,13 @@
 
 namespace avalon::internal {
 
-void ReadKinematicsAvx(const SubstepConstants& c, SubstepLanes<Pack4>* l) { ReadKinematics(c, l); }
+void ReadFleetGroupAvx(const SubstepConstants& c, const FleetGroup& g, const Mask4& own,
+                       SubstepLanes<Pack4>* l) {
+  ReadFleetGroup(c, g, own, l);
+}
 
-void StepAvx(const SubstepConstants& c, SubstepLanes<Pack4>* l) {
-  RelativeVelocity(l);
-  Step(c, l);
-  CheckWithinLimits(c, l);
+void StepFleetGroupAvx(const SubstepConstants& c, SubstepLanes<Pack4>* l, FleetGroup* g) {
+  StepFleetGroup(c, l, g);
 }
 
 }  // namespace avalon::internal

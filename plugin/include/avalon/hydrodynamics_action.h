@@ -21,6 +21,12 @@
 // (hydrodynamic damping replaces it), Bullet's gyroscopic term (C_RB replaces it) and deactivation
 // (a sleeping body would ignore the current).
 //
+// Actions of one model in one Water share one compiled model and the constants of its plain case
+// (always submerged, no payloads), so a thousand actions of one vehicle read one copy of them each
+// substep (docs/integration.md, "Speed"). An action whose hull breaks the surface or that carries
+// payloads steps with constants of its own; nothing else changes. Actions sharing a Water are
+// stepped from one thread at a time, as the Water itself requires.
+//
 // Lifetime: the action never owns the body, and its destructor never touches the body or the
 // water, so the action, the body, the water and the world may be destroyed in any order (the
 // action must be out of the world, world->removeAction, before the world next steps). To go on
@@ -46,6 +52,10 @@ class btRigidBody;
 namespace avalon {
 
 class Water;
+namespace internal {
+template <class T>
+struct SubstepLanes;
+}
 
 struct HydrodynamicsSettings {
   /// Scale damping and cross-flow drag by the wetted fraction when the hull breaks the surface.
@@ -146,20 +156,24 @@ class HydrodynamicsAction : public btActionInterface {
   void debugDraw(btIDebugDraw* drawer) override;
 
  private:
-  struct Substep;  // the compiled model and the substep's constants (hydrodynamics_action.cc)
+  // The compiled model (shared by every action of the same model and water), the substep's
+  // constants (shared too, or the action's own once its hull breaks the surface or it carries
+  // payloads) and the little that persists between substeps (hydrodynamics_action.cc).
+  struct Substep;
+  using Lanes = internal::SubstepLanes<double>;
   void AddEffectorImpl(std::unique_ptr<Effector> effector);
-  /// Reads the body into state_ (pose, ν, ν_r, current), outside velocity changes re-mapped
-  /// through M; the lanes keep the reading.
-  void ReadState();
-  /// Submerged volume, wetted fraction and centre of buoyancy of state_ for the body pose.
-  void UpdateHydrostatics();
+  /// Reads the body into state_ and *l (pose, ν, ν_r, current), outside velocity changes
+  /// re-mapped through M.
+  void ReadState(Lanes* l);
+  /// Submerged volume, wetted fraction and centre of buoyancy of state_ for the body pose in l.
+  void UpdateHydrostatics(const Lanes& l);
   /// Scales the added mass by the wetted fraction (settings_), and Bullet's mass and inertia with
   /// it. With `conserve`, a growing added mass keeps the momentum M ν_r, a shrinking one the
   /// velocity; else the velocity is kept either way.
-  void UpdateAddedMass(bool conserve);
+  void UpdateAddedMass(bool conserve, Lanes* l);
   /// The end of a substep whose effectors gave a contact wrench: the step's impulses plus that
   /// wrench's, with Bullet's mass.
-  void ApplyWithContactWrench();
+  void ApplyWithContactWrench(Lanes* l);
 
   btRigidBody* body_;
   const Water& water_;

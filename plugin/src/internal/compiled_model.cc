@@ -1,6 +1,8 @@
 #include "internal/compiled_model.h"
 
 #include <algorithm>
+#include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 
@@ -154,7 +156,6 @@ CompiledModel::CompiledModel(const VehicleModel& model, double density) : model_
     }
     terms_end_[count] = int(terms_.size());
   }
-  scaled_coefficients_.resize(terms_.size());
 
   // The cross-flow stations with their trapezoid-rule weights and ½ρ folded in.
   const CrossFlow& cf = model_.cross_flow;
@@ -172,7 +173,8 @@ CompiledModel::CompiledModel(const VehicleModel& model, double density) : model_
   }
 }
 
-void CompiledModel::FillConstants(const Water& water, double dt, SubstepConstants* c) const {
+void CompiledModel::FillConstants(const Water& water, double dt, ScaledCoefficients* scaled,
+                                  SubstepConstants* c) const {
   c->body_axes_are_sname = body_axes_are_sname_;
   Copy(model_.R_BS, c->R_BS);
   Copy(water.ned().R_WN(), c->R_WN);
@@ -190,7 +192,9 @@ void CompiledModel::FillConstants(const Water& water, double dt, SubstepConstant
   for (int i = 0; i <= HydroTerm::kMaxFactors; ++i) c->terms_end[i] = terms_end_[i];
   c->stations = stations_.data();
   c->station_count = int(stations_.size());
-  SetDampingScale(dt, 1.0, c);
+  scaled->values.assign(terms_.size(), 0.0);
+  scaled->dt = scaled->damping_scale = 0;
+  SetDampingScale(dt, 1.0, scaled, c);
 }
 
 void CompiledModel::SetAddedMassScale(double f, SubstepConstants* c) const {
@@ -244,14 +248,109 @@ void CompiledModel::SetMassProperties(const PointMass* payloads, int count,
   for (int i = 0; i < 36; ++i) c->M[i] = M.data()[i];
 }
 
-void CompiledModel::ScaleCoefficients(double dt, double damping_scale) const {
+void CompiledModel::ScaleCoefficients(double dt, double damping_scale,
+                                      ScaledCoefficients* scaled) const {
   // Implicit terms go into the matrix as −dt·H, explicit ones into the right side as +dt·τ.
   for (size_t i = 0; i < terms_.size(); ++i) {
     const double k = dt * damping_scale * coefficients_[i];
-    scaled_coefficients_[i] = terms_[i].implicit ? -k : k;
+    scaled->values[i] = terms_[i].implicit ? -k : k;
   }
-  scaled_for_dt_ = dt;
-  scaled_for_damping_scale_ = damping_scale;
+  scaled->dt = dt;
+  scaled->damping_scale = damping_scale;
+}
+
+namespace {
+
+template <class A>
+bool SameBitsOf(const A& a, const A& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * size_t(a.size())) == 0;
+}
+bool SameBitsOf(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+bool SameTerm(const HydroTerm& a, const HydroTerm& b) {
+  if (a.output != b.output || !SameBitsOf(a.coefficient, b.coefficient) ||
+      a.factor_count != b.factor_count || a.name != b.name) {
+    return false;
+  }
+  for (int i = 0; i < a.factor_count; ++i) {
+    if (a.factors[i].kind != b.factors[i].kind || a.factors[i].index != b.factors[i].index) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool SameModel(const VehicleModel& a, const VehicleModel& b) {
+  if (a.name != b.name || a.source != b.source || !SameBitsOf(a.R_BS, b.R_BS)) return false;
+  if (!SameBitsOf(a.mass.mass, b.mass.mass) ||
+      !SameBitsOf(a.mass.center_of_gravity, b.mass.center_of_gravity) ||
+      !SameBitsOf(a.mass.inertia, b.mass.inertia)) {
+    return false;
+  }
+  if (!SameBitsOf(a.hydrostatics.displaced_volume, b.hydrostatics.displaced_volume) ||
+      !SameBitsOf(a.hydrostatics.center_of_buoyancy, b.hydrostatics.center_of_buoyancy)) {
+    return false;
+  }
+  if (!SameBitsOf(a.added_mass.matrix, b.added_mass.matrix) ||
+      !SameBitsOf(a.added_mass.reference_point, b.added_mass.reference_point) ||
+      a.added_mass.coriolis != b.added_mass.coriolis ||
+      a.added_mass.absorption != b.added_mass.absorption) {
+    return false;
+  }
+  if (a.terms.size() != b.terms.size()) return false;
+  for (size_t i = 0; i < a.terms.size(); ++i) {
+    if (!SameTerm(a.terms[i], b.terms[i])) return false;
+  }
+  const CrossFlow &fa = a.cross_flow, &fb = b.cross_flow;
+  if (fa.stations.size() != fb.stations.size() ||
+      !SameBitsOf(fa.drag_coefficient_y, fb.drag_coefficient_y) ||
+      !SameBitsOf(fa.drag_coefficient_z, fb.drag_coefficient_z)) {
+    return false;
+  }
+  for (size_t i = 0; i < fa.stations.size(); ++i) {
+    if (!SameBitsOf(fa.stations[i].x, fb.stations[i].x) ||
+        !SameBitsOf(fa.stations[i].breadth, fb.stations[i].breadth) ||
+        !SameBitsOf(fa.stations[i].height, fb.stations[i].height)) {
+      return false;
+    }
+  }
+  return SameBitsOf(a.reference_density, b.reference_density) &&
+         SameBitsOf(a.limits.max_speed, b.limits.max_speed) &&
+         SameBitsOf(a.limits.max_angular_rate, b.limits.max_angular_rate);
+}
+
+SharedModel::SharedModel(const VehicleModel& model, const Water& water)
+    : compiled(model, water.density()),
+      water(&water),
+      density(water.density()),
+      gravity_W(water.gravity_W()),
+      R_WN(water.ned().R_WN()),
+      ned_origin_W(water.ned().origin_W()) {
+  compiled.FillConstants(water, 0.0, &scaled, &constants);
+}
+
+std::shared_ptr<SharedModel> SharedModelFor(const VehicleModel& model, const Water& water) {
+  static std::mutex mutex;
+  static std::vector<std::weak_ptr<SharedModel>> models;
+  const std::lock_guard<std::mutex> lock(mutex);
+  // Forget the models no action holds any more.
+  models.erase(std::remove_if(models.begin(), models.end(),
+                              [](const std::weak_ptr<SharedModel>& m) { return m.expired(); }),
+               models.end());
+  for (const std::weak_ptr<SharedModel>& weak : models) {
+    std::shared_ptr<SharedModel> m = weak.lock();
+    if (m && m->water == &water && SameBitsOf(m->density, water.density()) &&
+        SameBitsOf(m->gravity_W, water.gravity_W()) && SameBitsOf(m->R_WN, water.ned().R_WN()) &&
+        SameBitsOf(m->ned_origin_W, water.ned().origin_W()) &&
+        SameModel(m->compiled.model(), model)) {
+      return m;
+    }
+  }
+  auto m = std::make_shared<SharedModel>(model, water);
+  models.push_back(m);
+  return m;
 }
 
 namespace {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
@@ -24,6 +25,16 @@ class Water;
 
 namespace avalon::internal {
 
+/// The coefficients of a compiled model scaled for one substep length and damping scale
+/// (CompiledModel::SetDampingScale): −dt·s·c (implicit terms) or dt·s·c (explicit).
+struct ScaledCoefficients {
+  std::vector<double> values;  ///< sized by FillConstants, never resized in a substep
+  double dt = 0;               ///< what values are scaled for
+  double damping_scale = 0;
+};
+
+/// What the hydrodynamics action and the fleet derive once from a VehicleModel. Immutable once
+/// built, so any number of actions may share one (SharedModel).
 class CompiledModel {
  public:
   /// For water of density ρ [kg/m³] (the cross-flow stations hold ½ρ). Throws
@@ -40,8 +51,9 @@ class CompiledModel {
   const Vector3& bullet_inertia_B() const { return bullet_inertia_B_; }
 
   /// Fills *c for a substep of dt from the model and the water, with the dry mass and the fully
-  /// submerged hull; c's pointers point into this object.
-  void FillConstants(const Water& water, double dt, SubstepConstants* c) const;
+  /// submerged hull, and sizes *scaled; c's pointers point into this object and *scaled.
+  void FillConstants(const Water& water, double dt, ScaledCoefficients* scaled,
+                     SubstepConstants* c) const;
   /// Sets c's mass, CG, inertia about O and M = M_RB + f M_A from the dry mass plus point payloads
   /// (positions from O, S), with f = c->added_mass_scale.
   void SetMassProperties(const PointMass* payloads, int count, SubstepConstants* c) const;
@@ -49,14 +61,16 @@ class CompiledModel {
   /// the Coriolis parts and Bullet's mass and inertia. M and M⁻¹ follow at the next
   /// SetMassProperties.
   void SetAddedMassScale(double f, SubstepConstants* c) const;
-  /// Sets c's coefficients and cross-flow scale for dt and the damping scale s (the wetted
-  /// fraction, or 1), re-scaling the coefficients only when dt or s changed since the last call.
-  void SetDampingScale(double dt, double damping_scale, SubstepConstants* c) const {
-    if (dt != scaled_for_dt_ || damping_scale != scaled_for_damping_scale_) {
-      ScaleCoefficients(dt, damping_scale);
-    }
+  /// Sets c's coefficients (from *scaled) and cross-flow scale for dt and the damping scale s (the
+  /// wetted fraction, or 1), re-scaling *scaled only when dt or s changed since its last scaling.
+  /// c must be the constants *scaled was last set into (FillConstants, or an exact copy of both):
+  /// then an unchanged dt and s leave nothing to do.
+  void SetDampingScale(double dt, double damping_scale, ScaledCoefficients* scaled,
+                       SubstepConstants* c) const {
+    if (dt == scaled->dt && damping_scale == scaled->damping_scale) return;
+    ScaleCoefficients(dt, damping_scale, scaled);
     c->dt = dt;
-    c->scaled_coefficients = scaled_coefficients_.data();
+    c->scaled_coefficients = scaled->values.data();
     c->cross_flow_scale = -dt * damping_scale;
   }
 
@@ -68,7 +82,7 @@ class CompiledModel {
   int station_count() const { return int(stations_.size()); }
 
  private:
-  void ScaleCoefficients(double dt, double damping_scale) const;
+  void ScaleCoefficients(double dt, double damping_scale, ScaledCoefficients* scaled) const;
 
   VehicleModel model_;
   Matrix6 added_mass_O_;
@@ -83,11 +97,45 @@ class CompiledModel {
   std::vector<CompiledTerm> terms_;  ///< those with n factors end at terms_end_[n]
   int terms_end_[5] = {};
   std::vector<double> coefficients_;  ///< of terms_
-  mutable std::vector<double> scaled_coefficients_;
-  mutable double scaled_for_dt_ = 0;
-  mutable double scaled_for_damping_scale_ = 0;
   std::vector<CompiledStation> stations_;
 };
+
+/// True if a and b are the same model, field by field, every number compared bit for bit (so
+/// that sharing a compiled model never changes a result). A field added to VehicleModel must be
+/// compared here; one left out would let different models share.
+bool SameModel(const VehicleModel& a, const VehicleModel& b);
+
+/// One model compiled once, with the substep constants of its plain case in one water: always
+/// submerged (the model's ∇ and CB, f = 1) and without payloads. Every HydrodynamicsAction of that
+/// model and water shares one (SharedModelFor), so that a thousand actions of one vehicle read one
+/// copy of the terms, the coefficients and the mass matrices each substep instead of a thousand
+/// (docs/integration.md, "Where the actions' extra world-step time goes"). An action whose hull
+/// breaks the surface or that carries payloads steps with constants of its own.
+///
+/// The actions sharing it write only dt and the damping scale of 1 into it (SetDampingScale, the
+/// same values for every action of a world): they must be stepped from one thread at a time, as
+/// the Water they share already must be.
+struct SharedModel {
+  SharedModel(const VehicleModel& model, const Water& water);
+  SharedModel(const SharedModel&) = delete;
+  SharedModel& operator=(const SharedModel&) = delete;
+
+  CompiledModel compiled;
+  ScaledCoefficients scaled;
+  SubstepConstants constants;
+  // The water it was made for, and what the constants hold of it: a new Water at the address of
+  // one destroyed is matched only if it is the same water.
+  const Water* water;
+  double density;
+  Vector3 gravity_W;
+  Matrix3 R_WN;
+  Vector3 ned_origin_W;
+};
+
+/// The SharedModel of this model in this water: an existing one if an action still holds it,
+/// else a new one. Thread-safe. Throws std::invalid_argument (ValidateVehicleModel) for an
+/// invalid model.
+std::shared_ptr<SharedModel> SharedModelFor(const VehicleModel& model, const Water& water);
 
 /// The velocity a body was last given, in double, and what Bullet stored of it. When Bullet's
 /// velocity is still exactly what was stored (no contact, no user change), the substep continues
@@ -148,15 +196,17 @@ void AddCurrentAcceleration(const SubstepConstants& c, const Water& water, doubl
                             const double* R_WS, const double* current_W, double depth,
                             CurrentMemory* memory, double* tau);
 /// AddCurrentAcceleration, with the still-water case inline: only the reading is remembered.
-inline void MeetCurrentAcceleration(const SubstepConstants& c, const Water& water, double dt,
+/// Returns false in that case (tau is untouched).
+inline bool MeetCurrentAcceleration(const SubstepConstants& c, const Water& water, double dt,
                                     const double* R_WS, const double* current_W, double depth,
                                     CurrentMemory* memory, double* tau) {
   if (memory->valid && memory->revision == water.current_revision()) {
-    for (int i = 0; i < 3; ++i) memory->current_W[i] = current_W[i];
+    std::memcpy(memory->current_W, current_W, sizeof(memory->current_W));
     memory->depth = depth;
-    return;
+    return false;
   }
   AddCurrentAcceleration(c, water, dt, R_WS, current_W, depth, memory, tau);
+  return true;
 }
 
 /// Reads a body for a substep: R_WB column-major, the origin's position, and its velocity
@@ -213,14 +263,13 @@ inline VelocityShadow::Reading VelocityShadow::Read(const btRigidBody& body, dou
 
 inline void VelocityShadow::Remember(const btRigidBody& body, const double* v_W, const double* w_W,
                                      const double* nu_r, const double* current_W) {
-  for (int i = 0; i < 3; ++i) {
-    this->v_W[i] = v_W[i];
-    this->w_W[i] = w_W[i];
-  }
+  // memcpy: the sources never overlap the shadow, and the compiler need not check that they don't.
+  std::memcpy(this->v_W, v_W, sizeof(this->v_W));
+  std::memcpy(this->w_W, w_W, sizeof(this->w_W));
   has_nu_r = nu_r != nullptr;
   if (has_nu_r) {
-    for (int i = 0; i < 6; ++i) this->nu_r[i] = nu_r[i];
-    for (int i = 0; i < 3; ++i) this->current_W[i] = current_W[i];
+    std::memcpy(this->nu_r, nu_r, sizeof(this->nu_r));
+    std::memcpy(this->current_W, current_W, sizeof(this->current_W));
   }
   stored_v_W = body.getLinearVelocity();
   stored_w_W = body.getAngularVelocity();

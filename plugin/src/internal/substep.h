@@ -92,9 +92,11 @@ struct SubstepConstants {
   double bullet_inertia_B[3] = {};  ///< diagonal, about the body origin, B
 };
 
-/// The per-vehicle quantities of a substep, one lane per vehicle.
+/// The per-vehicle quantities of a substep, one lane per vehicle. Aligned to the lane's size in
+/// every translation unit: without AVX, GCC aligns a Pack4 to 16 bytes only, and the AVX kernels'
+/// aligned loads would fault on lanes the baseline build allocated.
 template <class T>
-struct SubstepLanes {
+struct alignas(sizeof(T)) SubstepLanes {
   using Mask = typename LaneInfo<T>::Mask;
   // Input: the body as Bullet holds it.
   T R_WB[9];
