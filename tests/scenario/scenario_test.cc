@@ -172,20 +172,7 @@ TEST(ScenarioRun, FailsWithTheReasonWhenTheVehicleStateRunsAway) {
 
 class AssetScenario : public testing::TestWithParam<const char*> {};
 
-#ifdef BT_USE_DOUBLE_PRECISION
-// Known defect (docs/docking.md, "Known defects"): in double precision the athwartships landing on
-// the 30 deg listed boat meets the seat while the roll swing the ring-wing duct excites is still
-// alive, tilts 0.88 deg on the rim and never seats. The landing guidance does not yet wait for
-// roll to settle. Skipped, not passed, so that the report shows it.
-constexpr bool kAthwartshipsLandingSeals = false;
-#else
-constexpr bool kAthwartshipsLandingSeals = true;
-#endif
-
 TEST_P(AssetScenario, MeetsItsOwnCriteria) {
-  if (!kAthwartshipsLandingSeals &&
-      std::string_view(GetParam()) == "listed_30deg_athwartships.toml")
-    GTEST_SKIP() << "known defect in double precision: the athwartships landing does not seat";
   const ScenarioSummary r = RunScenario(GetParam());
   std::ostringstream text;
   WriteSummary(r, text);
@@ -336,8 +323,6 @@ TEST(DockingScenario, ListAndTrimTogetherBeyondTheTrimAreRefusedWithTheReason) {
 }
 
 TEST(DockingScenario, ThirtyDegreeListIsMatedUsingTrimAcrossTheSubmarine) {
-  if (!kAthwartshipsLandingSeals)
-    GTEST_SKIP() << "known defect in double precision: the athwartships landing does not seat";
   // Across the boat its list is the DSRV's pitch, within the fore-and-aft trim's reach.
   ScenarioRunner runner(LoadScenario(kScenarios + "listed_30deg_athwartships.toml"));
   runner.Run();
@@ -345,6 +330,19 @@ TEST(DockingScenario, ThirtyDegreeListIsMatedUsingTrimAcrossTheSubmarine) {
   EXPECT_GT(r.phase_times[int(MatingPhase::kSealed)], 0);
   EXPECT_FALSE(r.mating_failed);
   EXPECT_NEAR(std::abs(runner.dsrv_state().attitude().pitch), 30 * M_PI / 180, 0.5 * M_PI / 180);
+  EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
+}
+
+TEST(DockingScenario, ThirtyDegreeListAcrossTheSubmarineAlsoSealsOnThePrimitives) {
+  // The primitive rim (a ring of spheres) slid off the seat's centre when it met the seat still
+  // rolling; the final descent now damps the roll through the sway thrusters.
+  Scenario scenario = LoadScenario(kScenarios + "listed_30deg_athwartships.toml");
+  scenario.collision = CollisionModel::kPrimitives;
+  ScenarioRunner runner(scenario);
+  runner.Run();
+  const ScenarioSummary r = runner.Summary();
+  EXPECT_GT(r.phase_times[int(MatingPhase::kSealed)], 0);
+  EXPECT_TRUE(r.passed);
   EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
 }
 

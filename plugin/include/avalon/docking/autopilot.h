@@ -170,4 +170,11 @@ class Autopilot {
 /// y = bg·tan φ, x = −bg·tan θ / cos φ.
 Eigen::Vector2d TrimFeedForward(double bg, double roll, double pitch);
 
+/// Sway force at O [N] (S, +y starboard) whose roll acceleration is −rate·roll_rate [rad/s²], for
+/// mass_matrix M (M_RB + M_A about O, S), roll rate p [rad/s] and rate [1/s]. No thruster acts
+/// about the hull axis, but a vehicle whose CG is below O rolls when pushed sideways at O: this
+/// damps the free roll (rate 2ζω of a mode of frequency ω) at the cost of a small sway. 0 when
+/// the sway-roll coupling is under 1 % (the CG on the axis).
+double RollDampingSway(const Matrix6& mass_matrix, double roll_rate, double rate);
+
 }  // namespace avalon
