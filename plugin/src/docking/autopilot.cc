@@ -193,6 +193,10 @@ void Autopilot::StationControl(double dt, const AutopilotInputs& in, const Vecto
 
 void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* out) {
   const VehicleState& s = *in.state;
+  // The roll rate's slow part (first-order low-pass, 10 s: two free-roll periods, so the 4.8 s
+  // swing passes the washout p − p̄ with 0.3 % less gain and 4° of lead).
+  constexpr double kRollWashoutTime = 10.0;  // [s]
+  roll_rate_mean_ += std::min(1.0, dt / kRollWashoutTime) * (s.nu(3) - roll_rate_mean_);
   Wrench tau;
   out->roll_target = 0;
   out->pitch_target = 0;
@@ -275,8 +279,11 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
                        seat_.attitude.pitch, true, settings_.descent_speed, &tau);
         // The rim must meet the seat level with it, but the free roll is all but undamped (the
         // hull's roll damping is quadratic, so a small swing left by the approach lives on).
-        tau.force.y() += RollDampingSway(
-            in.mass_matrix, s.nu(3), 2 * settings_.damping_ratio * settings_.attitude_bandwidth);
+        // Only the swing: the slow roll the list trim makes as it settles is washed out, so the
+        // damping does not fight the trim with a steady sway force that pushes the rim off centre.
+        tau.force.y() +=
+            RollDampingSway(in.mass_matrix, s.nu(3) - roll_rate_mean_,
+                            2 * settings_.damping_ratio * settings_.attitude_bandwidth);
         if (in.rim_contact) stage_ = 2;
       } else {
         // Touched down: friction holds the rim where it landed. Press along the normal, and keep

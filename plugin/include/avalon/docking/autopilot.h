@@ -163,6 +163,7 @@ class Autopilot {
   bool integrate_always_ = false;
   Vector3 integral_ = Vector3::Zero();  ///< ∫ position error, NED [m·s]
   double depth_integral_ = 0;
+  double roll_rate_mean_ = 0;  ///< low-passed roll rate p [rad/s] (the washout's slow part)
 };
 
 /// Shift of the centre of gravity (y, x in S) [m] that makes a vehicle with its CG `bg` [m] below
