@@ -94,6 +94,7 @@ struct Options {
   int dis_port = 3000;
   int exercise = 1;
   int dis_max_entities = avalon::DisListenerSettings{}.max_entities;
+  bool underwater_look = false;  // --dis-view: the docking demo's look, not the tactical one
   bool quiet = false;
   bool plots = false;
   std::string replay;  // a flight recording to fly again
@@ -201,6 +202,8 @@ struct Picture {
     // top and side views centre the DSRV in what is left.
     if (ui.instruments) targets.framing_shift_x = std::min(0.35, 390.0 * ui_scale / width);
     avalon::DrawOptions options;
+    options.style =
+        ui.tactical ? avalon::ShadingStyle::kTactical : avalon::ShadingStyle::kUnderwater;
     options.show_grid = ui.grid;
     options.grid_centre_W = targets.X_W_dsrv.translation();
     options.grid_axis_W = targets.X_W_dsrv.linear().col(0);
@@ -264,18 +267,6 @@ Eigen::Isometry3d ScenarioSubmarinePose(const avalon::Scenario& scenario) {
   return avalon::MeshPoseFromSname(kR_WN * avalon::RotationFromEuler(sub.attitude), kR_WN * p_ned);
 }
 
-// The instructor station's panel: what each remote entity's Entity State PDUs carry, its Ghost
-// error and when it was last heard. Nothing else: DIS does not send the propulsor, thrusters or
-// ballast, so the panel does not show them as zeros.
-void FillPanelFromRemote(const avalon::DisListener& listener, double now,
-                         avalon::InstrumentPanel* panel) {
-  panel->instructor_station = true;
-  panel->remote_entities.clear();
-  for (const avalon::RemoteEntity& e : listener.entities()) {
-    panel->remote_entities.push_back(avalon::MakeRemoteEntityRow(e, listener.FindGhost(e.id), now));
-  }
-}
-
 // The scenario headless: simulate, render at the video frame rate, write the outputs.
 int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out_dir,
                 const avalon::FlightRecording* replay) {
@@ -307,6 +298,7 @@ int RunHeadless(const Options& o, avalon::Scenario scenario, const fs::path& out
   ui.collision = o.show_collision;
   ui.instruments = !o.no_instruments;
   ui.skirt_camera = !o.no_skirt_camera;
+  ui.tactical = o.dis_view && !o.underwater_look;
   std::unique_ptr<avalon::CollisionOverlay> collision;
   std::string video_output;
   if (video) {
@@ -445,6 +437,7 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
   ui.grid = o.grid;
   ui.instruments = !o.no_instruments;
   ui.skirt_camera = !o.no_skirt_camera;
+  ui.tactical = o.dis_view && !o.underwater_look;
   avalon::InstrumentPanel panel;
   panel.view_name = avalon::ViewModeName(ui.view);
   avalon::Frame frame;
@@ -460,7 +453,7 @@ int RunDisViewHeadless(const Options& o, const avalon::Scenario& scenario,
     listener.Poll(now);
     most = std::max(most, listener.entities().size());
     scene.PlaceRemote(listener.entities(), kR_WN);
-    FillPanelFromRemote(listener, now, &panel);
+    avalon::FillInstructorPanel(listener, now, &panel);
     panel.sim_time = now;
     if (writer) {
       Picture{renderer, overlay, scene}.Draw(ui, avalon::OrbitState{}, panel, nullptr, o.width,
@@ -517,6 +510,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
   ui.collision = o.show_collision;
   ui.instruments = !o.no_instruments;
   ui.skirt_camera = !o.no_skirt_camera;
+  ui.tactical = o.dis_view && !o.underwater_look;
   ui.time_scale = o.time_scale;
   std::unique_ptr<avalon::CollisionOverlay> collision;
   avalon::InstrumentPanel panel;
@@ -562,7 +556,7 @@ int RunWindow(const Options& o, avalon::Scenario scenario, const fs::path& out_d
     } else {
       listener->Poll(now);
       scene.PlaceRemote(listener->entities(), kR_WN);
-      FillPanelFromRemote(*listener, now, &panel);
+      avalon::FillInstructorPanel(*listener, now, &panel);
       panel.sim_time = now;
       rtf = 1.0;
     }
@@ -717,6 +711,10 @@ int main(int argc, char** argv) {
                  "and dropped)")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  app.add_flag("--underwater-look", o.underwater_look,
+               "instructor station: draw the docking demo's underwater look (floodlights, beams, "
+               "fog) instead of the tactical view, at several times the cost of a frame")
+      ->needs(dis_view);
   auto* replay_option = app.add_option(
       "--replay", o.replay,
       "fly a flight recording again (a window's OUTPUT_DIR/flight_recording.txt): its scenario, "

@@ -8,30 +8,46 @@
 
 namespace avalon {
 
-RemoteEntityRow MakeRemoteEntityRow(const RemoteEntity& entity, const Ghost* ghost, double now) {
+void FillRemoteEntityRow(const RemoteEntity& entity, const Ghost* ghost, double now,
+                         RemoteEntityRow* row) {
   constexpr double kRadToDeg = 180.0 / M_PI;
-  RemoteEntityRow row;
-  row.marking = std::string(entity.Marking());
+  // assign() into the row's strings keeps their storage: refilled every frame, a row allocates
+  // only the first time.
+  row->marking.assign(entity.Marking());
   const EntityType& t = entity.type;
   char type[48];
   std::snprintf(type, sizeof type, "%u:%u:%u:%u:%u:%u:%u", unsigned(t.kind), unsigned(t.domain),
                 unsigned(t.country), unsigned(t.category), unsigned(t.subcategory),
                 unsigned(t.specific), unsigned(t.extra));
-  row.entity_type = type;
-  row.north = entity.position_ned.x();
-  row.east = entity.position_ned.y();
-  row.depth = entity.position_ned.z();
-  row.roll_deg = entity.attitude.roll * kRadToDeg;
-  row.pitch_deg = entity.attitude.pitch * kRadToDeg;
-  row.heading_deg = std::fmod(entity.attitude.yaw * kRadToDeg + 360.0, 360.0);
-  if (row.heading_deg >= 359.95) row.heading_deg = 0;  // not "360.0" at 0.1 deg
-  row.speed = entity.velocity_ned.norm();
-  row.dead_reckoning = std::string(ToString(entity.algorithm));
-  row.since_heard = std::max(0.0, now - entity.last_update_time);
-  if (ghost != nullptr && ghost->has_state()) {
-    row.ghost_error = (ghost->Pose(now).location_E - ghost->RawPose(now).location_E).norm();
-  }
+  row->entity_type.assign(type);
+  row->north = entity.position_ned.x();
+  row->east = entity.position_ned.y();
+  row->depth = entity.position_ned.z();
+  row->roll_deg = entity.attitude.roll * kRadToDeg;
+  row->pitch_deg = entity.attitude.pitch * kRadToDeg;
+  row->heading_deg = std::fmod(entity.attitude.yaw * kRadToDeg + 360.0, 360.0);
+  if (row->heading_deg >= 359.95) row->heading_deg = 0;  // not "360.0" at 0.1 deg
+  row->speed = entity.velocity_ned.norm();
+  row->dead_reckoning.assign(ToString(entity.algorithm));
+  row->since_heard = std::max(0.0, now - entity.last_update_time);
+  // The displayed pose's distance from the pure dead-reckoned one, without dead-reckoning again.
+  row->ghost_error = ghost != nullptr && ghost->has_state() ? ghost->PositionCorrection(now) : 0.0;
+}
+
+RemoteEntityRow MakeRemoteEntityRow(const RemoteEntity& entity, const Ghost* ghost, double now) {
+  RemoteEntityRow row;
+  FillRemoteEntityRow(entity, ghost, now, &row);
   return row;
+}
+
+void FillInstructorPanel(const DisListener& listener, double now, InstrumentPanel* panel) {
+  panel->instructor_station = true;
+  const std::vector<RemoteEntity>& entities = listener.entities();
+  // Rows are kept and refilled in place (resize only adds rows when more entities are heard).
+  panel->remote_entities.resize(entities.size());
+  for (std::size_t i = 0; i < entities.size(); ++i) {
+    FillRemoteEntityRow(entities[i], &listener.ghost(i), now, &panel->remote_entities[i]);
+  }
 }
 
 DemoScene::DemoScene(const std::string& mesh_dir, double seabed_depth,

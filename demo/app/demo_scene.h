@@ -21,6 +21,14 @@ namespace avalon {
 /// fields, how long since its last PDU, and its Ghost error (displayed pose to the pure
 /// dead-reckoned one, i.e. the correction still being blended in; 0 without a ghost).
 RemoteEntityRow MakeRemoteEntityRow(const RemoteEntity& entity, const Ghost* ghost, double now);
+/// The same into an existing row, reusing its strings' storage (no allocation once filled).
+void FillRemoteEntityRow(const RemoteEntity& entity, const Ghost* ghost, double now,
+                         RemoteEntityRow* row);
+/// The instructor station's panel: a row for each entity the listener holds, in its order, at
+/// station time now [s] (the listener's clock). Nothing else: DIS does not send the propulsor,
+/// thrusters or ballast, so the panel does not show them as zeros. Allocates only when more
+/// entities are heard than ever before.
+void FillInstructorPanel(const DisListener& listener, double now, InstrumentPanel* panel);
 
 class DemoScene {
  public:

@@ -72,6 +72,9 @@ struct UiState {
   bool instruments = true;   ///< the instrument panel
   bool skirt_camera = true;  ///< the skirt camera inset, shown during the landing
   bool collision = false;    ///< the collision overlay (render/collision_overlay.h)
+  /// The instructor station's tactical view (ShadingStyle::kTactical) instead of the underwater
+  /// look.
+  bool tactical = false;
   bool paused = false;
   double time_scale = 1.0;  ///< simulated seconds per wall-clock second, in [1/16, 64]
   bool quit = false;

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "render/internal/gl_program.h"
+#include "render/internal/tactical_shaders.h"
 
 namespace avalon {
 namespace internal {
@@ -421,6 +422,17 @@ class RendererImpl {
     return program;
   }
 
+  // The tactical style's program (render/internal/tactical_shaders.h), compiled on first use.
+  const GlProgram& TacticalProgram(bool instanced) {
+    GlProgram& program = tactical_programs_[instanced ? 1 : 0];
+    if (program.id() == 0) {
+      const std::string defines = instanced ? "#define INSTANCED\n" : "";
+      program = GlProgram(gl_, WaterShader((defines + kTacticalMeshVertex).c_str()).c_str(),
+                          kTacticalMeshFragment);
+    }
+    return program;
+  }
+
   // Makes program current for this viewport, setting its per-frame uniforms on first use.
   void UseMeshProgram(const GlProgram& program, const RenderScene& scene, const CameraPose& camera,
                       const DrawOptions& options, const Eigen::Matrix4f& view_projection) {
@@ -449,14 +461,17 @@ class RendererImpl {
       for (const Eigen::Isometry3f& X : batch.X_WO) {
         const Eigen::Vector3f centre = X * mesh.bound.centre;
         if (!SphereInFrustum(view_projection, centre, mesh.bound.radius)) continue;
-        mask |=
-            LampMask(centre, mesh.bound.radius, eye, extinction, view_extinction, batch.material);
+        if (options.style != ShadingStyle::kTactical) {
+          mask |=
+              LampMask(centre, mesh.bound.radius, eye, extinction, view_extinction, batch.material);
+        }
         instance_data_.insert(instance_data_.end(), X.matrix().data(), X.matrix().data() + 16);
       }
       const int copies = int(instance_data_.size() / 16);
       if (copies == 0) continue;
       const GpuBatch& gpu = BatchArrays(b, batch.mesh);
-      const GlProgram& program = MeshProgram(mask, true);
+      const GlProgram& program = options.style == ShadingStyle::kTactical ? TacticalProgram(true)
+                                                                          : MeshProgram(mask, true);
       UseMeshProgram(program, scene, camera, options, view_projection);
       SetMaterialUniforms(program, batch.material);
       gl_.BindVertexArray(gpu.vao);
@@ -575,8 +590,10 @@ class RendererImpl {
       const float radius = mesh.bound.radius * float(object.scale.cwiseAbs().maxCoeff());
       if (!SphereInFrustum(view_projection, centre, radius)) continue;
       const Material& m = object.material;
-      const unsigned mask = LampMask(centre, radius, eye, extinction, view_extinction, m);
-      const GlProgram& program = MeshProgram(mask, false);
+      const GlProgram& program =
+          options.style == ShadingStyle::kTactical
+              ? TacticalProgram(false)
+              : MeshProgram(LampMask(centre, radius, eye, extinction, view_extinction, m), false);
       UseMeshProgram(program, scene, camera, options, view_projection);
       Eigen::Matrix4f normal_matrix = Eigen::Matrix4f::Identity();
       normal_matrix.block<3, 3>(0, 0) =
@@ -812,6 +829,7 @@ class RendererImpl {
   int samples_;
   static constexpr unsigned kLightMasks = 1u << RenderScene::kMaxLights;
   GlProgram mesh_programs_[2][kLightMasks];       // [instanced][light mask]
+  GlProgram tactical_programs_[2];                // [instanced]
   std::vector<const GlProgram*> programs_ready_;  // uniforms set for the current viewport
   std::vector<LampInWorld> lamps_;
   std::vector<GpuBatch> batches_;
@@ -832,6 +850,20 @@ class RendererImpl {
   std::vector<LineVertex> line_vertices_;
 };
 
+namespace {
+
+// The options as the renderer applies them: the tactical style has no fog, beams or marine snow.
+DrawOptions StyledOptions(const DrawOptions& options) {
+  if (options.style != ShadingStyle::kTactical) return options;
+  DrawOptions styled = options;
+  styled.look.extinction.setZero();
+  styled.look.beam_scatter = 0;
+  styled.look.marine_snow = 0;
+  return styled;
+}
+
+}  // namespace
+
 }  // namespace internal
 
 Renderer::Renderer(GlProcLoader loader, int msaa_samples)
@@ -841,13 +873,14 @@ Renderer::~Renderer() = default;
 
 void Renderer::Draw(const RenderScene& scene, const CameraPose& camera, const DrawOptions& options,
                     int width, int height, unsigned target_framebuffer) {
-  impl_->Draw(scene, camera, options, width, height, target_framebuffer);
+  impl_->Draw(scene, camera, internal::StyledOptions(options), width, height, target_framebuffer);
 }
 
 void Renderer::DrawInset(const RenderScene& scene, const CameraPose& camera,
                          const DrawOptions& options, int x, int y, int width, int height,
                          unsigned target_framebuffer) {
-  impl_->DrawInset(scene, camera, options, x, y, width, height, target_framebuffer);
+  impl_->DrawInset(scene, camera, internal::StyledOptions(options), x, y, width, height,
+                   target_framebuffer);
 }
 
 const internal::GlApi& Renderer::gl() const { return impl_->gl(); }

@@ -28,9 +28,20 @@ struct UnderwaterLook {
   float exposure = 1.8f;
 };
 
+/// How the renderer shades the scene.
+enum class ShadingStyle {
+  /// The docking demo's picture: floodlights with their beams, fog, marine snow (UnderwaterLook).
+  kUnderwater,
+  /// The instructor station's tactical view: each surface lit per vertex by daylight from above
+  /// and a lamp at the eye; no floodlights, beams, fog or marine snow (the water behind is kept).
+  /// Every vehicle is legible at any range, and a frame costs a fraction of kUnderwater's.
+  kTactical,
+};
+
 /// Per-frame drawing options.
 struct DrawOptions {
   UnderwaterLook look;
+  ShadingStyle style = ShadingStyle::kUnderwater;
   bool show_grid = false;  ///< the thesis's reference grid around the DSRV
   /// Grid centre [m] and axes: a level square grid, drawn in the plane through the centre that is
   /// perpendicular to the world up, with lines along grid_axis_W (made horizontal here).

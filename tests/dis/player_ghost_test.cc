@@ -194,6 +194,33 @@ TEST(Ghost, BlendsACorrectionWithoutAJump) {
   EXPECT_LT((ghost.Pose(3.5).R_ES - ghost.RawPose(3.5).R_ES).norm(), 1e-12);
 }
 
+TEST(Ghost, PositionCorrectionIsTheDisplayedPosesDistanceFromItsDeadReckoning) {
+  GhostSettings s;
+  s.blend_time = 1.0;
+  Ghost ghost(s);
+  DeadReckoningState first;
+  first.algorithm = A::kFvw;
+  first.linear_velocity = {1, 0, 0};
+  ghost.Correct(0, first);
+  EXPECT_EQ(ghost.PositionCorrection(0.5), 0.0) << "nothing to blend after the first update";
+  DeadReckoningState second = first;
+  second.location_E = {2, 1, 0};
+  second.linear_velocity = {0, 1, 0};
+  ghost.Correct(2.0, second);
+  // At the correction the display is still where the old track put it, (2, 0, 0): 1 m away.
+  EXPECT_NEAR(ghost.PositionCorrection(2.0), 1.0, 1e-12);
+  for (double t : {2.1, 2.5, 2.9, 3.0, 4.0}) {
+    const double shown = (ghost.Pose(t).location_E - ghost.RawPose(t).location_E).norm();
+    EXPECT_NEAR(ghost.PositionCorrection(t), shown, 1e-12) << t;
+  }
+  EXPECT_EQ(ghost.PositionCorrection(3.0), 0.0) << "blended in after blend_time";
+  s.blend_time = 0;
+  Ghost snapping(s);
+  snapping.Correct(0, first);
+  snapping.Correct(2.0, second);
+  EXPECT_EQ(snapping.PositionCorrection(2.0), 0.0) << "a Ghost that snaps blends nothing";
+}
+
 // A manoeuvring vehicle, defined by its velocity: surge accelerating from 1 to 3 m/s, heading
 // weaving with yaw rate 0.1·sin(0.05 t) (up to ±2 rad), depth oscillating ±5 m. Position is the
 // integral of the velocity, taken with a fine Simpson rule, so truth is independent of DR code.

@@ -1,15 +1,18 @@
 // A fleet of remote entities as an instructor station hears it, for the tests and benchmarks of
 // drawing many Ghosts: the first a DSRV, the second a submarine, then vehicles of type `rest`, on
-// a level grid (NED) around a centre.
+// a level grid (NED) around a centre; and their Entity State PDUs, fed to a listener.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "avalon/dis/entity_state_pdu.h"
+#include "avalon/dis/geodesy.h"
 #include "avalon/dis/listener.h"
 
 namespace avalon::testing {
@@ -32,6 +35,27 @@ inline std::vector<RemoteEntity> GhostFleet(int count, int columns, double spaci
     e.R_NS = Eigen::AngleAxisd(e.attitude.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   }
   return fleet;
+}
+
+/// Has listener hear entity e at time [s] (the listener's clock) as an Entity State PDU, encoded
+/// and decoded as on the wire: at e's position and attitude, moving at velocity_ned [m/s]
+/// (DRM_FVW), relative timestamp.
+inline void HearEntity(DisListener* listener, const RemoteEntity& e,
+                       const Eigen::Vector3d& velocity_ned, double time) {
+  static EntityStatePdu pdu;  // 4 kB of variable parameters: kept off the stack
+  pdu = EntityStatePdu{};
+  pdu.timestamp = DisTimestamp(time, false);
+  pdu.entity_id = e.id;
+  pdu.entity_type = e.type;
+  pdu.dead_reckoning_algorithm = DeadReckoningAlgorithm::kFvw;
+  const LocalTangentFrame& frame = listener->frame();
+  pdu.location = frame.EcefFromNed(e.position_ned);
+  pdu.orientation = DisEulerFromRotation(frame.R_EN() * e.R_NS);
+  pdu.linear_velocity = (frame.R_EN() * velocity_ned).cast<float>();
+  pdu.SetMarking(e.Marking());
+  static std::array<std::uint8_t, kDisMaxPduSize> bytes;
+  const std::size_t size = EncodeEntityState(pdu, bytes.data(), bytes.size());
+  listener->Ingest(bytes.data(), size, time);
 }
 
 }  // namespace avalon::testing

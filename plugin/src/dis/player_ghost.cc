@@ -78,10 +78,20 @@ DeadReckonedPose Ghost::RawPose(double time) const {
   return DeadReckon(state_, time - state_time_);
 }
 
+// The fraction of the last correction's offset still shown at time [s].
+double Ghost::RemainingCorrection(double time) const {
+  if (settings_.blend_time <= 0) return 0;
+  return 1 - Smoothstep((time - last_update_time_) / settings_.blend_time);
+}
+
+double Ghost::PositionCorrection(double time) const {
+  const double remaining = RemainingCorrection(time);
+  return remaining <= 0 ? 0.0 : remaining * offset_E_.norm();
+}
+
 DeadReckonedPose Ghost::Pose(double time) const {
   DeadReckonedPose pose = RawPose(time);
-  if (settings_.blend_time <= 0) return pose;
-  const double remaining = 1 - Smoothstep((time - last_update_time_) / settings_.blend_time);
+  const double remaining = RemainingCorrection(time);
   if (remaining <= 0) return pose;
   pose.location_E += remaining * offset_E_;
   const Eigen::Quaterniond q = Eigen::Quaterniond::Identity().slerp(remaining, offset_rotation_);

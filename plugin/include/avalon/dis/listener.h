@@ -107,6 +107,9 @@ class DisListener {
   const RemoteEntity* Find(const EntityId& id) const;
   /// Its Ghost (for the raw dead-reckoned track), or nullptr.
   const Ghost* FindGhost(const EntityId& id) const;
+  /// The Ghost of entities()[index] (no search: a station drawing every entity each frame takes
+  /// them in order). index < entities().size().
+  const Ghost& ghost(std::size_t index) const { return ghosts_[index]; }
   const Statistics& statistics() const { return statistics_; }
   /// The port the socket is bound to (0 without a socket).
   std::uint16_t local_port() const;

@@ -84,6 +84,10 @@ class Ghost {
   DeadReckonedPose Pose(double time) const;
   /// The pure dead-reckoned pose from the last update, with no blending.
   DeadReckonedPose RawPose(double time) const;
+  /// How far the displayed position is from the pure dead-reckoned one at time [s]: the part of
+  /// the last correction still being blended in [m], |Pose(time) − RawPose(time)| without
+  /// dead-reckoning either (an instructor station shows it for every Ghost, every frame).
+  double PositionCorrection(double time) const;
   /// True when no update arrived within the timeout before time [s] (or never).
   bool TimedOut(double time) const {
     return !has_state_ || time - last_update_time_ > settings_.timeout;
@@ -95,6 +99,8 @@ class Ghost {
   const DeadReckoningState& state() const { return state_; }
 
  private:
+  double RemainingCorrection(double time) const;
+
   GhostSettings settings_;
   DeadReckoningState state_;
   double last_update_time_ = 0;
