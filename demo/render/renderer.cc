@@ -478,8 +478,12 @@ class RendererImpl {
       gl_.BindBuffer(GL_ARRAY_BUFFER, gpu.instance_vbo);
       gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(instance_data_.size() * sizeof(float)),
                      instance_data_.data(), GL_STREAM_DRAW);
+      // The tactical style culls the copies' back faces, half their triangles: llvmpipe's cost
+      // for a thousand small markers is in their triangles (renderer.h, ShadingStyle).
+      if (options.style == ShadingStyle::kTactical) gl_.Enable(GL_CULL_FACE);
       gl_.DrawElementsInstanced(GL_TRIANGLES, GLsizei(mesh.index_count), GL_UNSIGNED_INT, nullptr,
                                 copies);
+      gl_.Disable(GL_CULL_FACE);
       ++statistics_.draw_calls;
       statistics_.instances += copies;
     }

@@ -34,7 +34,9 @@ enum class ShadingStyle {
   kUnderwater,
   /// The instructor station's tactical view: each surface lit per vertex by daylight from above
   /// and a lamp at the eye; no floodlights, beams, fog or marine snow (the water behind is kept).
-  /// Every vehicle is legible at any range, and a frame costs a fraction of kUnderwater's.
+  /// Every vehicle is legible at any range, and a frame costs a fraction of kUnderwater's. The
+  /// back faces of instance batches are culled: their meshes must be closed and wound
+  /// counter-clockwise seen from outside, as MakeBox and MakeEllipsoid are.
   kTactical,
 };
 
