@@ -104,47 +104,6 @@ TEST(Autopilot, IntegralActionTakesUpASteadyCurrentDrag) {
   EXPECT_LT(r.position_error.norm(), 0.02);
 }
 
-// The DSRV's sway and roll about O (its data: dsrv.toml): 37 t with the CG 0.20 m below O,
-// I_xx 37 450 kg·m² about O with the mercury, sway added mass 60 667 kg on the axis.
-Matrix6 SwayRollMass(double z_G) {
-  const double m = 37000, Ya = 60667.3, I_xx_G = 37450 - m * 0.2 * 0.2;
-  Matrix6 M = Matrix6::Zero();
-  M.diagonal() << m + 1971.3, m + Ya, m + Ya, I_xx_G + m * z_G * z_G, 8e5, 8e5;
-  M(1, 3) = M(3, 1) = -m * z_G;  // −m S(r_G) (Fossen 2011 eq. 3.44)
-  return M;
-}
-
-// Free roll of M ν̇ = τ in sway and roll, restoring −m g z_G φ about O, pushed at O by
-// RollDampingSway: the largest |φ| over the last period before `seconds` [rad].
-double RollAmplitudeAfter(double z_G, double rate, double seconds) {
-  const Matrix6 M = SwayRollMass(z_G);
-  const Eigen::Matrix2d M2{{M(1, 1), M(1, 3)}, {M(3, 1), M(3, 3)}};
-  const Eigen::Matrix2d M2_inv = M2.inverse();
-  const double dt = 1.0 / 240, k = 37000 * 9.81 * z_G;
-  double phi = 0.2 * M_PI / 180, v = 0, p = 0, amplitude = 0;
-  for (int i = 0; i < int(seconds / dt); ++i) {
-    const Eigen::Vector2d tau(RollDampingSway(M, p, rate), -k * std::sin(phi));
-    const Eigen::Vector2d acc = M2_inv * tau;
-    v += dt * acc(0);
-    p += dt * acc(1);
-    phi += dt * p;
-    if (i * dt > seconds - 5) amplitude = std::max(amplitude, std::abs(phi));
-  }
-  return amplitude;
-}
-
-TEST(RollDampingSway, DampsTheFreeRollAtTheRateAskedThroughTheSwayRollCoupling) {
-  // Closed loop: φ̈ + rate φ̇ + ω² φ = 0, so the swing's envelope decays as e^(−rate t / 2).
-  const double rate = 0.8, t = 12;
-  const double phi0 = 0.2 * M_PI / 180;
-  const double expected = std::exp(-rate * (t - 5) / 2);  // at the start of the last 5 s
-  EXPECT_NEAR(RollAmplitudeAfter(0.2, rate, t) / phi0, expected, 0.2 * expected);
-  // Without it the swing lives on (no hydrodynamic roll damping in this plant).
-  EXPECT_GT(RollAmplitudeAfter(0.2, 0, 60) / phi0, 0.99);
-  // CG on the axis: a sway force cannot roll the vehicle, so none is asked for.
-  EXPECT_EQ(RollDampingSway(SwayRollMass(0), 0.01, rate), 0);
-}
-
 TEST(TrimFeedForward, PutsTheCentreOfGravityUnderTheBuoyancy) {
   // At the returned offset, r_G − r_B is parallel to gravity in S for that attitude.
   const double bg = 0.1, roll = 0.5, pitch = -0.2;

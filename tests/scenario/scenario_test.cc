@@ -336,19 +336,6 @@ TEST(DockingScenario, ThirtyDegreeListIsMatedUsingTrimAcrossTheSubmarine) {
   EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
 }
 
-TEST(DockingScenario, ThirtyDegreeListAcrossTheSubmarineAlsoSealsOnThePrimitives) {
-  // The primitive rim (a ring of spheres) slid off the seat's centre when it met the seat still
-  // rolling; the final descent now damps the roll through the sway thrusters.
-  Scenario scenario = LoadScenario(kScenarios + "listed_30deg_athwartships.toml");
-  scenario.collision = CollisionModel::kPrimitives;
-  ScenarioRunner runner(scenario);
-  runner.Run();
-  const ScenarioSummary r = runner.Summary();
-  EXPECT_GT(r.phase_times[int(MatingPhase::kSealed)], 0);
-  EXPECT_TRUE(r.passed);
-  EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
-}
-
 TEST(DockingScenario, AfterFloodingTheDsrvLiftsClearOfTheSeat) {
   const ScenarioSummary r = RunScenario("release_and_depart.toml");
   const double flooding = r.phase_times[int(MatingPhase::kFlooding)];

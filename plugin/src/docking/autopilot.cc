@@ -76,16 +76,6 @@ Eigen::Vector2d TrimFeedForward(double bg, double roll, double pitch) {
   return {bg * std::tan(roll), -bg * std::tan(pitch) / std::cos(roll)};
 }
 
-double RollDampingSway(const Matrix6& mass_matrix, double roll_rate, double rate) {
-  // M ν̇ = τ couples sway and roll through M_RB's m z_G (Fossen 2011 eq. 3.44): a sway force F at
-  // O gives ṗ = M⁻¹(p,v) F. None if that coupling is under 1 % of |M⁻¹(v,v) M⁻¹(p,p)|^½ (the CG
-  // on the axis, or nearly): the force would be all sway.
-  const Matrix6 M_inv = mass_matrix.inverse();
-  const double roll_per_sway = M_inv(3, 1);
-  if (!(std::abs(roll_per_sway) > 0.01 * std::sqrt(std::abs(M_inv(1, 1) * M_inv(3, 3))))) return 0;
-  return -rate * roll_rate / roll_per_sway;
-}
-
 Autopilot::Autopilot(const AutopilotSettings& settings, const ThrustAllocator& allocator)
     : settings_(settings), allocator_(allocator) {
   if (!(settings.position_bandwidth > 0) || !(settings.attitude_bandwidth > 0) ||
@@ -198,10 +188,6 @@ void Autopilot::StationControl(double dt, const AutopilotInputs& in, const Vecto
 
 void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* out) {
   const VehicleState& s = *in.state;
-  // The roll rate's slow part (first-order low-pass, 10 s: two free-roll periods, so the 4.8 s
-  // swing passes the washout p − p̄ with 0.3 % less gain and 4° of lead).
-  constexpr double kRollWashoutTime = 10.0;  // [s]
-  roll_rate_mean_ += std::min(1.0, dt / kRollWashoutTime) * (s.nu(3) - roll_rate_mean_);
   Wrench tau;
   out->roll_target = 0;
   out->pitch_target = 0;
@@ -282,13 +268,6 @@ void Autopilot::Update(double dt, const AutopilotInputs& in, AutopilotOutputs* o
         integrate_always_ = true;
         StationControl(dt, in, Vector3::Zero(), seat_O, seat_.velocity_ned, landing_heading_,
                        seat_.attitude.pitch, true, settings_.descent_speed, &tau);
-        // The rim must meet the seat level with it, but the free roll is all but undamped (the
-        // hull's roll damping is quadratic, so a small swing left by the approach lives on).
-        // Only the swing: the slow roll the list trim makes as it settles is washed out, so the
-        // damping does not fight the trim with a steady sway force that pushes the rim off centre.
-        tau.force.y() +=
-            RollDampingSway(in.mass_matrix, s.nu(3) - roll_rate_mean_,
-                            2 * settings_.damping_ratio * settings_.attitude_bandwidth);
         if (in.rim_contact) stage_ = 2;
       } else {
         // Touched down: friction holds the rim where it landed. Press along the normal, and keep

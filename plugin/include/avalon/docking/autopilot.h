@@ -163,19 +163,11 @@ class Autopilot {
   bool integrate_always_ = false;
   Vector3 integral_ = Vector3::Zero();  ///< ∫ position error, NED [m·s]
   double depth_integral_ = 0;
-  double roll_rate_mean_ = 0;  ///< low-passed roll rate p [rad/s] (the washout's slow part)
 };
 
 /// Shift of the centre of gravity (y, x in S) [m] that makes a vehicle with its CG `bg` [m] below
 /// its CB rest at roll φ and pitch θ when neutrally buoyant: r_G − r_B parallel to gravity in S,
 /// y = bg·tan φ, x = −bg·tan θ / cos φ.
 Eigen::Vector2d TrimFeedForward(double bg, double roll, double pitch);
-
-/// Sway force at O [N] (S, +y starboard) whose roll acceleration is −rate·roll_rate [rad/s²], for
-/// mass_matrix M (M_RB + M_A about O, S), roll rate p [rad/s] and rate [1/s]. No thruster acts
-/// about the hull axis, but a vehicle whose CG is below O rolls when pushed sideways at O: this
-/// damps the free roll (rate 2ζω of a mode of frequency ω) at the cost of a small sway. 0 when
-/// the sway-roll coupling is under 1 % (the CG on the axis).
-double RollDampingSway(const Matrix6& mass_matrix, double roll_rate, double rate);
 
 }  // namespace avalon
