@@ -703,8 +703,8 @@ class RendererImpl {
       const GlProgram& program =
           options.style == ShadingStyle::kTactical
               ? TacticalProgram(false)
-              : MeshProgram(LampMask(mesh, model_f, float(object.scale.cwiseAbs().maxCoeff()),
-                                     true, eye, extinction, view_extinction, m),
+              : MeshProgram(LampMask(mesh, model_f, float(object.scale.cwiseAbs().maxCoeff()), true,
+                                     eye, extinction, view_extinction, m),
                             false, ShadesHighlights(m));
       UseMeshProgram(program, scene, camera, options, view_projection);
       Eigen::Matrix4f normal_matrix = Eigen::Matrix4f::Identity();

@@ -336,6 +336,20 @@ TEST(DockingScenario, ThirtyDegreeListIsMatedUsingTrimAcrossTheSubmarine) {
   EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
 }
 
+TEST(DockingScenario, ThirtyDegreeListAcrossTheSubmarineAlsoSealsOnThePrimitives) {
+  // The primitive rim (a ring of spheres) slid off the seat's centre when the approach's position
+  // integral, wound up by the vehicle's lag behind its stopped reference, carried it 5 cm off the
+  // seat's axis before touch-down (docs/docking.md, "Known defects").
+  Scenario scenario = LoadScenario(kScenarios + "listed_30deg_athwartships.toml");
+  scenario.collision = CollisionModel::kPrimitives;
+  ScenarioRunner runner(scenario);
+  runner.Run();
+  const ScenarioSummary r = runner.Summary();
+  EXPECT_GT(r.phase_times[int(MatingPhase::kSealed)], 0);
+  EXPECT_TRUE(r.passed);
+  EXPECT_LT(runner.mating().tilt(), runner.scenario().mating.tilt_tolerance);
+}
+
 TEST(DockingScenario, AfterFloodingTheDsrvLiftsClearOfTheSeat) {
   const ScenarioSummary r = RunScenario("release_and_depart.toml");
   const double flooding = r.phase_times[int(MatingPhase::kFlooding)];
