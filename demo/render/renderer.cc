@@ -102,11 +102,10 @@ vec4 Display(vec3 c) {
 }
 )";
 
-// What varies slowly over a surface is computed per vertex and interpolated: the beams'
-// in-scattered light, the fog along the line of sight, and each lamp's falloff and absorption
-// along its path. Per pixel remain the beam cones, the normals and the highlights, which are
-// what make the floodlit patches crisp. (Under llvmpipe exp/atan per pixel cost most of a frame.)
-constexpr const char* kMeshVertex = R"(
+// Where a mesh vertex is placed, shared by every mesh vertex shader (kMeshVertex and the
+// tactical one, render/internal/tactical_shaders.h): its attributes, and the model and normal
+// matrices of a single object (uniforms) or of an instance batch's copy (a per-copy attribute).
+constexpr const char* kMeshPlacement = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 #ifdef INSTANCED
@@ -116,6 +115,27 @@ uniform mat4 u_model;
 uniform mat4 u_normal_matrix;
 #endif
 uniform mat4 u_view_projection;
+mat4 ModelMatrix() {
+#ifdef INSTANCED
+  return a_model;
+#else
+  return u_model;
+#endif
+}
+mat3 NormalMatrix() {
+#ifdef INSTANCED
+  return mat3(a_model);
+#else
+  return mat3(u_normal_matrix);
+#endif
+}
+)";
+
+// What varies slowly over a surface is computed per vertex and interpolated: the beams'
+// in-scattered light, the fog along the line of sight, and each lamp's falloff and absorption
+// along its path. Per pixel remain the beam cones, the normals and the highlights, which are
+// what make the floodlit patches crisp. (Under llvmpipe exp/atan per pixel cost most of a frame.)
+constexpr const char* kMeshVertex = R"(
 out vec3 v_position;
 out vec3 v_normal;
 out vec3 v_scatter;
@@ -125,13 +145,8 @@ out vec3 v_lamp[4];
 out vec3 v_ambient;
 uniform vec3 u_downwelling;
 void main() {
-#ifdef INSTANCED
-  mat4 model = a_model;
-  mat3 normal_matrix = mat3(a_model);
-#else
-  mat4 model = u_model;
-  mat3 normal_matrix = mat3(u_normal_matrix);
-#endif
+  mat4 model = ModelMatrix();
+  mat3 normal_matrix = NormalMatrix();
   vec4 p = model * vec4(a_position, 1.0);
   v_position = p.xyz;
   // Downwelling daylight, attenuated per channel with depth below the camera (Beer-Lambert).
@@ -484,8 +499,9 @@ class RendererImpl {
       const std::string defines = std::string(instanced ? "#define INSTANCED\n" : "") +
                                   (highlights ? "#define SPECULAR\n" : "") + "#define LIGHT_MASK " +
                                   std::to_string(light_mask) + "\n";
-      program = GlProgram(gl_, WaterShader((defines + kMeshVertex).c_str()).c_str(),
-                          WaterShader((defines + kMeshFragment).c_str()).c_str());
+      program =
+          GlProgram(gl_, WaterShader((defines + kMeshPlacement + kMeshVertex).c_str()).c_str(),
+                    WaterShader((defines + kMeshFragment).c_str()).c_str());
     }
     return program;
   }
@@ -495,8 +511,9 @@ class RendererImpl {
     GlProgram& program = tactical_programs_[instanced ? 1 : 0];
     if (program.id() == 0) {
       const std::string defines = instanced ? "#define INSTANCED\n" : "";
-      program = GlProgram(gl_, WaterShader((defines + kTacticalMeshVertex).c_str()).c_str(),
-                          kTacticalMeshFragment);
+      program = GlProgram(
+          gl_, WaterShader((defines + kMeshPlacement + kTacticalMeshVertex).c_str()).c_str(),
+          kTacticalMeshFragment);
     }
     return program;
   }

@@ -5,33 +5,20 @@
 // watching a thousand Ghosts needs every one of them legible, not the floodlit patches.
 //
 // The vertex shader is compiled behind the renderer's shared water GLSL (WaterShader in
-// renderer.cc): it uses its Display (exposure and the filmic curve) and the uniforms u_eye and
-// u_up, so the tactical picture keeps the underwater one's tone.
+// renderer.cc), whose Display (exposure and the filmic curve) and uniforms u_eye and u_up it
+// uses, so the tactical picture keeps the underwater one's tone; and behind kMeshPlacement
+// (renderer.cc), the mesh attributes with ModelMatrix() and NormalMatrix().
 #pragma once
 
 namespace avalon::internal {
 
 inline constexpr const char* kTacticalMeshVertex = R"(
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-#ifdef INSTANCED
-layout(location = 2) in mat4 a_model;  // a rigid pose per copy: its rotation turns the normals
-#else
-uniform mat4 u_model;
-uniform mat4 u_normal_matrix;
-#endif
-uniform mat4 u_view_projection;
 uniform vec3 u_albedo;
 uniform float u_emissive;
 out vec3 v_colour;
 void main() {
-#ifdef INSTANCED
-  mat4 model = a_model;
-  mat3 normal_matrix = mat3(a_model);
-#else
-  mat4 model = u_model;
-  mat3 normal_matrix = mat3(u_normal_matrix);
-#endif
+  mat4 model = ModelMatrix();
+  mat3 normal_matrix = NormalMatrix();
   vec4 p = model * vec4(a_position, 1.0);
   vec3 n = normalize(normal_matrix * a_normal);
   vec3 v = normalize(u_eye - p.xyz);
